@@ -1,0 +1,139 @@
+# Verimob — the build.  lit/*.nw is the only hand-edited source of the library,
+# its tests, its examples and its benchmarks; everything below tangled/, tests/,
+# examples/ and bench/ is generated from it (and committed), doc/verimob.pdf is
+# woven from it.  The two commands of the README:
+#   make        tangle, build and run the examples, weave the book
+#   make test   tangle, build and run every chapter's tests
+SHELL := bash
+.SHELLFLAGS := -eu -o pipefail -c
+.DEFAULT_GOAL := all
+
+# Chapters in reading order.  A chapter is lit/<name>.nw; its tests tangle to
+# tests/<name>/*.cpp and link into one test binary per chapter.
+CHAPTERS := intro interval ad mechanics sundials lohner taylormodel
+NW       := $(wildcard $(addprefix lit/,$(addsuffix .nw,$(CHAPTERS))))
+STRAY_NW := $(filter-out $(NW),$(wildcard lit/*.nw))
+ifneq ($(STRAY_NW),)
+  $(error $(STRAY_NW) not listed in CHAPTERS of the Makefile)
+endif
+
+CXX      ?= g++
+CXXFLAGS := -std=c++20 -O2 -g0 -frounding-math -Wall -Wextra -Wpedantic \
+            -Wshadow -Wno-unused-parameter
+CPPFLAGS := -Itangled/include -isystem /usr/include/eigen3 -MMD -MP
+LDLIBS   := -lmpfr -lgmp
+BUILD    := build
+JOBS     ?= $(shell nproc 2>/dev/null || echo 2)
+
+# Debian packages the project needs (make deps installs the missing ones).
+DEB_PKGS := g++ make noweb libeigen3-dev libboost-dev libsundials-dev catch2 \
+            libmpfr-dev libgmp-dev latexmk texlive-latex-base \
+            texlive-latex-recommended texlive-pictures
+
+.PHONY: all deps tangle check-tangle test build-tests examples build-examples run-examples \
+        bench build-bench doc clean
+
+all: examples doc
+
+deps:
+	@missing=$$(for p in $(DEB_PKGS); do \
+	  dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q '^install ok installed' || echo $$p; \
+	done | tr '\n' ' '); \
+	if [ -n "$${missing// }" ]; then \
+	  if [ "$$(id -u)" = 0 ]; then \
+	    echo "make deps: installing $$missing"; \
+	    apt-get update -qq; \
+	    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $$missing >/dev/null; \
+	  else \
+	    echo "make deps: missing Debian packages; run as root:"; \
+	    echo "  apt-get update && apt-get install -y --no-install-recommends $$missing"; \
+	    exit 1; \
+	  fi; \
+	fi
+
+# ---------------------------------------------------------------- tangling
+$(BUILD)/tangle.stamp: $(NW) tools/tangle | deps
+	@mkdir -p $(BUILD)
+	tools/tangle . $(NW)
+	@touch $@
+
+tangle: $(BUILD)/tangle.stamp
+
+check-tangle: | deps
+	@tools/check-tangle $(NW)
+
+# ------------------------------------------------------------------ tests
+# The source lists are read after tangling (recursive make), so new roots
+# appear without editing this file.
+TEST_DIRS  = $(sort $(dir $(wildcard tests/*/*.cpp)))
+TEST_NAMES = $(patsubst tests/%/,%,$(TEST_DIRS))
+TEST_BINS  = $(addprefix $(BUILD)/bin/test-,$(TEST_NAMES))
+
+test: tangle
+	@$(MAKE) --no-print-directory -j$(JOBS) build-tests
+	@tools/run-tests $(TEST_BINS)
+
+build-tests: $(TEST_BINS)
+
+$(BUILD)/obj/%.o: %.cpp
+	@mkdir -p $(@D)
+	$(CXX) $(CPPFLAGS) $(CXXFLAGS) -c $< -o $@
+
+.SECONDEXPANSION:
+.SECONDARY:
+$(BUILD)/bin/test-%: $(BUILD)/obj/tests/main.o $$(addsuffix .o,$$(addprefix $(BUILD)/obj/,$$(basename $$(wildcard tests/$$*/*.cpp))))
+	@mkdir -p $(@D)
+	$(CXX) $(CXXFLAGS) $^ -o $@ $(LDLIBS) $(LDLIBS_$*)
+
+# -------------------------------------------------------------- examples
+# examples/<name>.cpp is a program; it runs in $(BUILD)/out/<name>/ and writes
+# its CSV files and tables there (the book's figures read them).
+EXAMPLE_NAMES = $(patsubst examples/%.cpp,%,$(wildcard examples/*.cpp))
+EXAMPLE_BINS  = $(addprefix $(BUILD)/examples/,$(EXAMPLE_NAMES))
+EXAMPLE_RUNS  = $(addprefix $(BUILD)/out/,$(addsuffix /done,$(EXAMPLE_NAMES)))
+
+examples: tangle
+	@$(MAKE) --no-print-directory -j$(JOBS) build-examples
+	@$(MAKE) --no-print-directory run-examples
+
+build-examples: $(EXAMPLE_BINS)
+run-examples: $(EXAMPLE_RUNS)
+
+$(BUILD)/examples/%: $(BUILD)/obj/examples/%.o
+	@mkdir -p $(@D)
+	$(CXX) $(CXXFLAGS) $^ -o $@ $(LDLIBS) $(LDLIBS_$*)
+
+$(BUILD)/out/%/done: $(BUILD)/examples/%
+	@mkdir -p $(@D)
+	@echo "== example $*"
+	cd $(@D) && ../../examples/$* | tee run.log
+	@touch $@
+
+# ------------------------------------------------------------- benchmarks
+BENCH_NAMES = $(patsubst bench/%.cpp,%,$(wildcard bench/*.cpp))
+BENCH_BINS  = $(addprefix $(BUILD)/bench/,$(BENCH_NAMES))
+
+bench: tangle
+	@$(MAKE) --no-print-directory -j$(JOBS) build-bench
+	@for b in $(BENCH_BINS); do echo "== bench $$(basename $$b)"; $$b; done
+
+build-bench: $(BENCH_BINS)
+
+$(BUILD)/bench/%: $(BUILD)/obj/bench/%.o
+	@mkdir -p $(@D)
+	$(CXX) $(CXXFLAGS) $^ -o $@ $(LDLIBS) $(LDLIBS_$*)
+
+# ------------------------------------------------------------------- book
+# All chapters are woven together so that chunk and identifier cross-references
+# span the book; doc/verimob.tex is the skeleton that \input's them.
+$(BUILD)/doc/chapters.tex: $(NW) | deps
+	@mkdir -p $(@D)
+	noweave -n -index $(NW) > $@
+
+doc: $(BUILD)/doc/chapters.tex examples
+	tools/weave-pdf
+
+clean:
+	rm -rf $(BUILD) doc/verimob.pdf
+
+-include $(shell find $(BUILD) -name '*.d' 2>/dev/null)
