@@ -18,10 +18,11 @@ ifneq ($(STRAY_NW),)
 endif
 
 CXX      ?= g++
-CXXFLAGS := -std=c++20 -O2 -g0 -frounding-math -Wall -Wextra -Wpedantic \
+CXXFLAGS := -std=c++20 -O2 -g0 -pthread -frounding-math -Wall -Wextra -Wpedantic \
             -Wshadow -Wno-unused-parameter
 CPPFLAGS := -Itangled/include -isystem /usr/include/eigen3 -MMD -MP
-LDLIBS   := -lmpfr -lgmp
+LDLIBS   := -lsundials_cvodes -lsundials_idas -lsundials_sunlinsoldense \
+            -lsundials_sunmatrixdense -lsundials_nvecserial -lmpfr -lgmp -pthread
 BUILD    := build
 JOBS     ?= $(shell nproc 2>/dev/null || echo 2)
 
