@@ -401,7 +401,7 @@ inline Interval pi_interval() {
     }();
     return p;
 }
-#line 941 "lit/interval.nw"
+#line 947 "lit/interval.nw"
 template <> struct Constants<Interval> {
     static Interval decimal(std::string_view text) { return Interval(text); }
     static Interval pi() { return pi_interval(); }
