@@ -1,5 +1,5 @@
 // Tangled from lit/interval.nw by notangle; do not edit: edit lit/interval.nw and run make tangle.
-#line 1038 "lit/interval.nw"
+#line 1050 "lit/interval.nw"
 #include <catch2/catch.hpp>
 #include <cfenv>
 #include "verimob/interval.hpp"
@@ -13,6 +13,15 @@ TEST_CASE("[1,1]/[3,3] is rounded outward and encloses 1/3", "[interval][roundin
     const Big third = Big(1.0) / Big(3.0);
     CHECK(verimob::test::inside(third, q.lower(), q.upper()));
     CHECK(std::nextafter(q.lower(), 1.0) == q.upper());   // tightest: one ulp wide
+}
+
+TEST_CASE("the build honours the rounding mode (-frounding-math canary)", "[interval][rounding]") {
+    namespace bi = boost::numeric::interval_lib;
+    using Opp = boost::numeric::interval<
+        double, bi::policies<bi::save_state<bi::rounded_arith_opp<double>>, bi::checking_base<double>>>;
+    const Opp q = Opp(1.0) / Opp(3.0);
+    CHECK(q.lower() < q.upper());
+    CHECK(verimob::test::inside(Big(1.0) / Big(3.0), q.lower(), q.upper()));
 }
 
 TEST_CASE("ten thousand sums of 0.1 enclose the exact sums", "[interval][rounding]") {

@@ -1,5 +1,5 @@
 // Tangled from lit/interval.nw by notangle; do not edit: edit lit/interval.nw and run make tangle.
-#line 699 "lit/interval.nw"
+#line 706 "lit/interval.nw"
 // verimob/interval.hpp — verified interval arithmetic over double.
 #pragma once
 #include <algorithm>
@@ -20,12 +20,12 @@
 namespace verimob {
 
 namespace detail {
-#line 92 "lit/interval.nw"
+#line 99 "lit/interval.nw"
 namespace bi = boost::numeric::interval_lib;
 using Rounding = bi::save_state<bi::rounded_arith_std<double>>;
 using BoostInterval =
     boost::numeric::interval<double, bi::policies<Rounding, bi::checking_base<double>>>;
-#line 134 "lit/interval.nw"
+#line 141 "lit/interval.nw"
 using MpfrFunction = int (*)(mpfr_ptr, mpfr_srcptr, mpfr_rnd_t);
 
 struct MpfrScratch {                 // two 53-bit registers per thread
@@ -48,19 +48,19 @@ inline double directed_mpfr(MpfrFunction f, double x, mpfr_rnd_t rnd) {
     f(s.res, s.arg, rnd);
     return mpfr_get_d(s.res, rnd);
 }
-#line 721 "lit/interval.nw"
+#line 728 "lit/interval.nw"
 }  // namespace detail
 using detail::BoostInterval;
 
-#line 173 "lit/interval.nw"
+#line 180 "lit/interval.nw"
 class IntervalError : public std::domain_error {
 public:
     using std::domain_error::domain_error;
 };
 
-#line 726 "lit/interval.nw"
+#line 733 "lit/interval.nw"
 class Interval {
-#line 188 "lit/interval.nw"
+#line 195 "lit/interval.nw"
 public:
     Interval() noexcept : b_(0.0, 0.0) {}
     Interval(double x) : b_(x, x) {                       // NOLINT: exact
@@ -76,7 +76,7 @@ public:
     double lower() const noexcept { return b_.lower(); }
     double upper() const noexcept { return b_.upper(); }
     const BoostInterval& boost() const noexcept { return b_; }
-#line 209 "lit/interval.nw"
+#line 216 "lit/interval.nw"
 private:
     struct Unchecked {};
     Interval(const BoostInterval& b, Unchecked) noexcept : b_(b) {}
@@ -92,7 +92,7 @@ private:
                                 std::to_string(hi) + "] contains no real number");
     }
     BoostInterval b_;
-#line 237 "lit/interval.nw"
+#line 244 "lit/interval.nw"
 public:
     // For results that are valid by construction (Boost's negation, sqrt, abs).
     static Interval unchecked(const BoostInterval& b) noexcept { return Interval(b, Unchecked{}); }
@@ -100,10 +100,10 @@ public:
     Interval& operator-=(const Interval& y);
     Interval& operator*=(const Interval& y);
     Interval& operator/=(const Interval& y);
-#line 728 "lit/interval.nw"
+#line 735 "lit/interval.nw"
 };
 
-#line 247 "lit/interval.nw"
+#line 254 "lit/interval.nw"
 inline std::string describe(const Interval& x);   // "[lo, hi]", rounded outward
 
 inline bool is_bounded(const Interval& x) noexcept {
@@ -122,7 +122,7 @@ inline Interval checked_result(const BoostInterval& r, const char* op, const Int
                             op + " " + describe(y));
     return Interval::unchecked(r);
 }
-#line 274 "lit/interval.nw"
+#line 281 "lit/interval.nw"
 inline Interval operator+(const Interval& x, const Interval& y) {
     return checked_result(x.boost() + y.boost(), "+", x, y);
 }
@@ -143,7 +143,7 @@ inline Interval& Interval::operator+=(const Interval& y) { return *this = *this 
 inline Interval& Interval::operator-=(const Interval& y) { return *this = *this - y; }
 inline Interval& Interval::operator*=(const Interval& y) { return *this = *this * y; }
 inline Interval& Interval::operator/=(const Interval& y) { return *this = *this / y; }
-#line 300 "lit/interval.nw"
+#line 307 "lit/interval.nw"
 inline Interval operator+(const Interval& x, double y) { return x + Interval(y); }
 inline Interval operator+(double x, const Interval& y) { return Interval(x) + y; }
 inline Interval operator-(const Interval& x, double y) { return x - Interval(y); }
@@ -153,7 +153,7 @@ inline Interval operator*(double x, const Interval& y) { return Interval(x) * y;
 inline Interval operator/(const Interval& x, double y) { return x / Interval(y); }
 inline Interval operator/(double x, const Interval& y) { return Interval(x) / y; }
 inline Interval operator+(const Interval& x) { return x; }
-#line 316 "lit/interval.nw"
+#line 323 "lit/interval.nw"
 inline bool operator==(const Interval& x, const Interval& y) noexcept {
     return x.lower() == y.lower() && x.upper() == y.upper();
 }
@@ -165,7 +165,7 @@ inline bool possibly_less(const Interval& x, const Interval& y) noexcept {
 }
 inline bool certainly_positive(const Interval& x) noexcept { return x.lower() > 0.0; }
 inline bool certainly_negative(const Interval& x) noexcept { return x.upper() < 0.0; }
-#line 341 "lit/interval.nw"
+#line 348 "lit/interval.nw"
 inline double mid(const Interval& x) {
     if (!is_bounded(x))
         throw IntervalError("verimob::mid: unbounded interval " + describe(x));
@@ -184,7 +184,7 @@ inline double mig(const Interval& x) noexcept {
     if (x.lower() <= 0.0 && x.upper() >= 0.0) return 0.0;
     return std::min(std::fabs(x.lower()), std::fabs(x.upper()));
 }
-#line 367 "lit/interval.nw"
+#line 374 "lit/interval.nw"
 inline Interval hull(const Interval& x, const Interval& y) {
     return Interval(std::min(x.lower(), y.lower()), std::max(x.upper(), y.upper()));
 }
@@ -206,9 +206,9 @@ inline std::pair<Interval, Interval> bisect(const Interval& x) {
     return {Interval(x.lower(), m), Interval(m, x.upper())};
 }
 
-#line 735 "lit/interval.nw"
+#line 742 "lit/interval.nw"
 namespace detail {
-#line 593 "lit/interval.nw"
+#line 600 "lit/interval.nw"
 // Parses a number starting at s[pos] (after blanks), rounding in direction rnd; advances pos.
 inline double parse_decimal(const std::string& s, std::size_t& pos, mpfr_rnd_t rnd) {
     MpfrScratch& m = mpfr_scratch();
@@ -222,7 +222,7 @@ inline double parse_decimal(const std::string& s, std::size_t& pos, mpfr_rnd_t r
     pos += static_cast<std::size_t>(end - begin);
     return mpfr_get_d(m.res, rnd);
 }
-#line 664 "lit/interval.nw"
+#line 671 "lit/interval.nw"
 inline std::string format_bound(double x, int digits, bool up) {
     if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
     MpfrScratch& m = mpfr_scratch();
@@ -231,9 +231,9 @@ inline std::string format_bound(double x, int digits, bool up) {
     mpfr_snprintf(buf, sizeof buf, up ? "%.*RUe" : "%.*RDe", digits - 1, m.arg);
     return buf;
 }
-#line 738 "lit/interval.nw"
+#line 745 "lit/interval.nw"
 }  // namespace detail
-#line 675 "lit/interval.nw"
+#line 682 "lit/interval.nw"
 inline std::string to_string(const Interval& x, int digits = 17) {
     digits = std::clamp(digits, 1, 40);
     return "[" + detail::format_bound(x.lower(), digits, false) + ", " +
@@ -244,7 +244,7 @@ inline std::ostream& operator<<(std::ostream& os, const Interval& x) {
     const auto p = os.precision();
     return os << to_string(x, p > 0 && p != 6 ? static_cast<int>(p) : 17);
 }
-#line 609 "lit/interval.nw"
+#line 616 "lit/interval.nw"
 inline Interval::Interval(std::string_view text) : b_(0.0, 0.0) {
     const std::string s(text);
     std::size_t pos = 0;
@@ -278,15 +278,15 @@ inline Interval::Interval(std::string_view text) : b_(0.0, 0.0) {
     check_bounds(lo, hi);
     b_ = BoostInterval(lo, hi, true);
 }
-#line 649 "lit/interval.nw"
+#line 656 "lit/interval.nw"
 inline namespace literals {
 inline Interval operator""_iv(const char* digits) { return Interval(std::string_view(digits)); }
 }
 
-#line 743 "lit/interval.nw"
+#line 750 "lit/interval.nw"
 inline Interval pi_interval();
 namespace detail {
-#line 409 "lit/interval.nw"
+#line 416 "lit/interval.nw"
 inline Interval increasing(MpfrFunction f, const Interval& x) {
     return Interval(directed_mpfr(f, x.lower(), MPFR_RNDD), directed_mpfr(f, x.upper(), MPFR_RNDU));
 }
@@ -303,16 +303,16 @@ inline Interval checked_overflow(const Interval& r, const char* fn, const Interv
         throw IntervalError(std::string("verimob::") + fn + ": overflow for argument " + describe(x));
     return r;
 }
-#line 517 "lit/interval.nw"
+#line 524 "lit/interval.nw"
 // true if [x] may contain c + k*period for some integer k (never a false "no")
 inline bool may_contain_grid_point(const Interval& x, const Interval& c, const Interval& period) {
     const double k_lo = std::ceil(((Interval(x.lower()) - c) / period).lower());
     const double k_hi = std::floor(((Interval(x.upper()) - c) / period).upper());
     return k_lo <= k_hi;
 }
-#line 747 "lit/interval.nw"
+#line 754 "lit/interval.nw"
 }  // namespace detail
-#line 428 "lit/interval.nw"
+#line 435 "lit/interval.nw"
 inline Interval exp(const Interval& x) {
     return detail::checked_overflow(detail::increasing(mpfr_exp, x), "exp", x);
 }
@@ -329,7 +329,7 @@ inline Interval acos(const Interval& x) {
     detail::require_domain(x.lower() >= -1.0 && x.upper() <= 1.0, "acos", x, "[-1, 1]");
     return detail::decreasing(mpfr_acos, x);
 }
-#line 456 "lit/interval.nw"
+#line 463 "lit/interval.nw"
 inline Interval sqrt(const Interval& x) {
     detail::require_domain(x.lower() >= 0.0, "sqrt", x, "[0, inf)");
     return Interval::unchecked(boost::numeric::sqrt(x.boost()));
@@ -344,7 +344,7 @@ inline Interval pow(const Interval& x, int n) {
     if (n < 0) return 1.0 / pow(x, -n);
     return checked_result(boost::numeric::pow(x.boost(), n), "^", x, Interval(double(n)));
 }
-#line 479 "lit/interval.nw"
+#line 486 "lit/interval.nw"
 inline Interval pow(const Interval& x, const Interval& y) {
     detail::require_domain(x.lower() > 0.0 || (x.lower() == 0.0 && y.lower() > 0.0), "pow", x,
                            "(0, inf), or [0, inf) for a positive exponent");
@@ -360,7 +360,7 @@ inline Interval pow(const Interval& x, const Interval& y) {
     mpfr_clear(e);
     return detail::checked_overflow(Interval(lo, hi), "pow", x);
 }
-#line 526 "lit/interval.nw"
+#line 533 "lit/interval.nw"
 inline Interval sin(const Interval& x) {
     const Interval p = pi_interval(), two_pi = 2.0 * p, half_pi = 0.5 * p;
     if (!is_bounded(x) || !certainly_less(Interval(width(x)), two_pi)) return Interval(-1.0, 1.0);
@@ -383,14 +383,14 @@ inline Interval cos(const Interval& x) {
     if (detail::may_contain_grid_point(x, p, two_pi)) lo = -1.0;
     return Interval(std::max(lo, -1.0), std::min(hi, 1.0));
 }
-#line 555 "lit/interval.nw"
+#line 562 "lit/interval.nw"
 inline Interval tan(const Interval& x) {
     const Interval p = pi_interval();
     if (!is_bounded(x) || detail::may_contain_grid_point(x, 0.5 * p, p))
         throw IntervalError("verimob::tan: argument " + describe(x) + " may contain a pole pi/2 + k pi");
     return detail::increasing(mpfr_tan, x);
 }
-#line 567 "lit/interval.nw"
+#line 574 "lit/interval.nw"
 inline Interval pi_interval() {
     static const Interval p = [] {
         mpfr_t x; mpfr_init2(x, 53);
@@ -401,7 +401,7 @@ inline Interval pi_interval() {
     }();
     return p;
 }
-#line 947 "lit/interval.nw"
+#line 954 "lit/interval.nw"
 template <> struct Constants<Interval> {
     static Interval decimal(std::string_view text) { return Interval(text); }
     static Interval pi() { return pi_interval(); }
@@ -409,5 +409,5 @@ template <> struct Constants<Interval> {
 static_assert(Scalar<double>);
 static_assert(Scalar<Interval>);
 
-#line 755 "lit/interval.nw"
+#line 762 "lit/interval.nw"
 }  // namespace verimob
