@@ -1,0 +1,40 @@
+// Tangled from lit/lohner.nw by notangle; do not edit: edit lit/lohner.nw and run make tangle.
+#line 1421 "lit/lohner.nw"
+// make bench: the Lohner solver on the paper's double pendulum, against the peers' figures.
+#include <cstdio>
+#include "verimob/lohner.hpp"
+#include "verimob/models/double_pendulum_formula.hpp"
+using namespace verimob;
+
+static IVector initial_box() {
+    const Interval pi = pi_interval();
+    IVector x0(4);
+    x0 << 3.0 * pi / 4.0 * Interval("[0.99, 1.01]"), -11.0 * pi / 20.0, 0.43_iv, 0.67_iv;
+    return x0;
+}
+
+template <class Fn> static void row(const char* label, const Fn& f, int pieces) {
+    const LohnerIntegrator<Fn> s(f);
+    const IvpResult full = s.integrate(initial_box(), 0.0, 2.0);
+    double cpu = HUGE_VAL;                        // best of three runs over [0, 0.4]
+    for (int k = 0; k < 3; ++k) cpu = std::min(cpu, s.integrate(initial_box(), 0.0, 0.4).cpu_seconds);
+    std::printf("%-28s break-down %.3f s (%s), CPU [0,0.4] %.4f s, %zu steps\n", label, full.t_reached,
+                to_string(full.status), cpu, full.steps.size());
+    if (pieces > 1) {
+        const SplitResult uni = integrate_split(f, initial_box(), 0.0, 2.0, LohnerOptions{}, pieces, pieces);
+        std::printf("%-28s %d uniform pieces: break-down %.3f s, wall %.2f s (2 threads)\n", label,
+                    pieces, uni.t_reached, uni.wall_seconds);
+        const SplitResult ada = integrate_split(f, initial_box(), 0.0, 2.0, LohnerOptions{}, 2 * pieces, pieces / 4);
+        std::printf("%-28s adaptive from %d to %zu pieces: break-down %.3f s, wall %.2f s\n", label,
+                    pieces / 4, ada.pieces.size(), ada.t_reached, ada.wall_seconds);
+    }
+}
+
+int main() {
+    std::printf("peers on this machine (explicit formula, det = M11 M22 - M12^2):\n"
+                "  CAPD C0 doubleton order 20: break-down 0.544 s, ~0.020 s for [0,0.4]; 64 pieces: 1.28 s in 23.5 s\n"
+                "  kv odelong: 0.412 s (~1.5 s); kv odelong_maffine: 0.558 s (~3.6 s); paper TMoAWA: 0.420 s (5 s)\n");
+    row("formula, expanded det", DoublePendulumFormula{DoublePendulumParams{}, DeterminantForm::Expanded}, 1);
+    row("formula, factored det", DoublePendulumFormula{}, 64);
+    row("transmission elements", ModelFamily<DoublePendulum, DoublePendulumParams>{}, 64);
+}

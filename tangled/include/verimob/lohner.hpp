@@ -1,0 +1,489 @@
+// Tangled from lit/lohner.nw by notangle; do not edit: edit lit/lohner.nw and run make tangle.
+#line 780 "lit/lohner.nw"
+// verimob/lohner.hpp — verified IVP solver: interval Taylor series, Lohner's QR method.
+#pragma once
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <fstream>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <tuple>
+#include <vector>
+
+#include <Eigen/LU>
+#include <Eigen/QR>
+
+#include "verimob/ad.hpp"
+#include "verimob/linalg.hpp"
+
+namespace verimob {
+#line 772 "lit/lohner.nw"
+inline double thread_cpu_seconds() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+#line 571 "lit/lohner.nw"
+inline IVector inflate(const IVector& x, double rel, double abs_) {
+    IVector y(x.size());
+    for (Eigen::Index i = 0; i < x.size(); ++i) {
+        const double w = rel * width(x(i)) + abs_ * (1.0 + mag(x(i)));
+        y(i) = x(i) + Interval(-w, w);
+    }
+    return y;
+}
+inline IVector hull(const IVector& x, const IVector& y) {
+    IVector z(x.size());
+    for (Eigen::Index i = 0; i < x.size(); ++i) z(i) = hull(x(i), y(i));
+    return z;
+}
+inline bool interior(const IVector& x, const IVector& y) {
+    for (Eigen::Index i = 0; i < x.size(); ++i)
+        if (!interior(x(i), y(i))) return false;
+    return true;
+}
+inline IVector intersect_or_first(const IVector& x, const IVector& y) {
+    IVector z(x);
+    for (Eigen::Index i = 0; i < x.size(); ++i)
+        if (auto v = intersect(x(i), y(i))) z(i) = *v;
+    return z;
+}
+#line 135 "lit/lohner.nw"
+enum class SetRepresentation { Box, Parallelepiped, QR, Doubleton };
+
+inline const char* to_string(SetRepresentation s) {
+    switch (s) {
+        case SetRepresentation::Box: return "box";
+        case SetRepresentation::Parallelepiped: return "parallelepiped";
+        case SetRepresentation::QR: return "QR";
+        case SetRepresentation::Doubleton: return "doubleton";
+    }
+    return "?";
+}
+#line 163 "lit/lohner.nw"
+// A^{-1} enclosed from an approximate inverse R, or nothing when ||I - R A|| >= 1.
+inline std::optional<IMatrix> enclose_inverse(const Eigen::MatrixXd& A, const Eigen::MatrixXd& R) {
+    const Eigen::Index n = A.rows();
+    const IMatrix E = IMatrix::Identity(n, n) - R.template cast<Interval>() * A.template cast<Interval>();
+    Interval eps(0.0);
+    for (Eigen::Index i = 0; i < n; ++i) {
+        Interval row(0.0);
+        for (Eigen::Index j = 0; j < n; ++j) row += Interval(mag(E(i, j)));
+        eps = Interval(std::max(eps.upper(), row.upper()));
+    }
+    if (!(eps.upper() < 1.0)) return std::nullopt;
+    const double eta = (eps / (1.0 - eps)).upper();
+    const IMatrix N = IMatrix::Identity(n, n) + IMatrix::Constant(n, n, Interval(-eta, eta));
+    return IMatrix(N * R.template cast<Interval>());
+}
+#line 181 "lit/lohner.nw"
+struct Basis { Eigen::MatrixXd A; IMatrix inverse; };
+
+inline Basis identity_basis(Eigen::Index n) {
+    return {Eigen::MatrixXd::Identity(n, n), IMatrix::Identity(n, n)};
+}
+
+// B = mid(S_k A_k); r = the current r_k.  Falls back to the box when a
+// parallelepiped or QR basis cannot be verified.
+inline Basis next_basis(SetRepresentation set, const Eigen::MatrixXd& B, const IVector& r) {
+    const Eigen::Index n = B.rows();
+    if (set == SetRepresentation::Box) return identity_basis(n);
+    Eigen::MatrixXd A, R;
+    if (set == SetRepresentation::Parallelepiped) {
+        A = B;
+        R = B.fullPivLu().inverse();
+    } else {
+        
+#line 207 "lit/lohner.nw"
+std::vector<Eigen::Index> order(static_cast<std::size_t>(n));
+for (Eigen::Index j = 0; j < n; ++j) order[static_cast<std::size_t>(j)] = j;
+auto scaled_length = [&](Eigen::Index j) { return B.col(j).norm() * width(r(j)); };
+std::stable_sort(order.begin(), order.end(),
+                 [&](Eigen::Index a, Eigen::Index b) { return scaled_length(a) > scaled_length(b); });
+Eigen::MatrixXd BP(n, n);
+for (Eigen::Index j = 0; j < n; ++j) BP.col(j) = B.col(order[static_cast<std::size_t>(j)]);
+const Eigen::HouseholderQR<Eigen::MatrixXd> qr(BP);
+A = qr.householderQ() * Eigen::MatrixXd::Identity(n, n);
+R = A.transpose();
+#line 198 "lit/lohner.nw"
+    }
+    if (!A.allFinite() || !R.allFinite()) return identity_basis(n);
+    auto inv = enclose_inverse(A, R);
+    if (!inv) return identity_basis(n);
+    return {A, *inv};
+}
+#line 251 "lit/lohner.nw"
+enum class IvpStatus { Completed, NoAprioriEnclosure, StepSizeUnderflow, Stalled, WidthLimit,
+                       EvaluationError };
+
+inline const char* to_string(IvpStatus s) {
+    switch (s) {
+        case IvpStatus::Completed: return "completed";
+        case IvpStatus::NoAprioriEnclosure: return "no a priori enclosure at the minimum step";
+        case IvpStatus::StepSizeUnderflow: return "step size below the minimum";
+        case IvpStatus::Stalled: return "step size collapsed (stalled)";
+        case IvpStatus::WidthLimit: return "width limit exceeded";
+        case IvpStatus::EvaluationError: return "evaluation of the right-hand side failed";
+    }
+    return "?";
+}
+#line 268 "lit/lohner.nw"
+struct LohnerOptions {
+    int order = 20;                       // p: Taylor order of the step
+    double tolerance = 1e-11;             // tau: local error target of the step size control
+    double h_min = 1e-7;                  // below this step the a priori enclosure is given up
+    double h_max = 0.25;
+    double max_width = HUGE_VAL;          // stop when an enclosure gets wider
+    int apriori_tries = 4;                // inflations before the step is halved
+    int stall_steps = 8;
+    double stall_ratio = 1e-2;
+    SetRepresentation set = SetRepresentation::Doubleton;
+    std::vector<double> stop_at;          // times the steps must end on (exact output times)
+};
+#line 286 "lit/lohner.nw"
+inline void check_ivp_input(const LohnerOptions& o, const IVector& x0, double t0, double t_end) {
+    auto fail = [](const std::string& what) {
+        throw std::invalid_argument("verimob::LohnerIntegrator: " + what);
+    };
+    if (o.order < 2 || o.order > 60) fail("order " + std::to_string(o.order) + " outside [2, 60]");
+    if (!(o.tolerance > 0.0)) fail("tolerance must be positive");
+    if (!(o.h_min > 0.0)) fail("minimum step h_min must be positive");
+    if (!(o.h_max >= o.h_min)) fail("h_max must be at least h_min");
+    if (!std::isfinite(t0) || !std::isfinite(t_end)) fail("t0 and t_end must be finite");
+    if (!(t_end > t0)) fail("t_end " + std::to_string(t_end) + " is not after t0 " + std::to_string(t0));
+    if (x0.size() == 0) fail("empty initial value");
+    for (Eigen::Index i = 0; i < x0.size(); ++i)
+        if (!is_bounded(x0(i))) fail("initial component " + std::to_string(i) + " is unbounded");
+}
+#line 314 "lit/lohner.nw"
+struct IvpStep {
+    double t0, t1;
+    IVector enclosure;   // contains x(t1) for every initial value in the set
+    IVector range;       // contains x(t) for every t in [t0, t1]
+};
+
+struct IvpResult {
+    std::vector<std::string> names;
+    double t0 = 0.0;
+    IVector initial;
+    std::vector<IvpStep> steps;
+    IvpStatus status = IvpStatus::Completed;
+    std::string message;
+    double t_reached = 0.0;
+    double cpu_seconds = 0.0;
+    bool completed() const { return status == IvpStatus::Completed; }
+    IVector at(double t) const;
+    void write_csv(const std::string& path) const;
+};
+#line 336 "lit/lohner.nw"
+inline IVector IvpResult::at(double t) const {
+    if (t == t0) return initial;
+    for (const IvpStep& s : steps) {
+        if (t == s.t1) return s.enclosure;
+        if (s.t0 <= t && t < s.t1) return s.range;
+    }
+    throw std::out_of_range("verimob::IvpResult::at: t = " + std::to_string(t) +
+                            " outside the verified interval [" + std::to_string(t0) + ", " +
+                            std::to_string(t_reached) + "]");
+}
+
+inline void IvpResult::write_csv(const std::string& path) const {
+    std::ofstream out(path);
+    if (!out) throw std::runtime_error("verimob::IvpResult::write_csv: cannot open " + path);
+    out << "t0,t1";
+    for (const auto& n : names) out << ',' << n << "_lo," << n << "_hi";
+    for (const auto& n : names) out << ',' << n << "_rlo," << n << "_rhi";
+    out << '\n';
+    auto bounds = [&](const Interval& v) {
+        out << ',' << detail::format_bound(v.lower(), 17, false) << ','
+            << detail::format_bound(v.upper(), 17, true);
+    };
+    for (const IvpStep& s : steps) {
+        out << detail::format_bound(s.t0, 17, false) << ',' << detail::format_bound(s.t1, 17, true);
+        for (Eigen::Index i = 0; i < s.enclosure.size(); ++i) bounds(s.enclosure(i));
+        for (Eigen::Index i = 0; i < s.range.size(); ++i) bounds(s.range(i));
+        out << '\n';
+    }
+}
+#line 374 "lit/lohner.nw"
+template <class Fn>
+class LohnerIntegrator {
+public:
+    explicit LohnerIntegrator(Fn f, LohnerOptions options = {}) : f_(std::move(f)), o_(options) {}
+    const LohnerOptions& options() const { return o_; }
+    IvpResult integrate(const IVector& x0, double t0, double t_end,
+                        std::vector<std::string> names = {}) const;
+private:
+    
+#line 392 "lit/lohner.nw"
+struct State {
+    double t;
+    Eigen::VectorXd m;   // the point \hat x_k
+    Eigen::MatrixXd C;   // carries the initial box r_0 (doubleton; zero otherwise)
+    IVector r0;          // the initial box minus its midpoint
+    Eigen::MatrixXd A;   // the basis A_k of the error part
+    IVector r;           // the box r_k
+    IVector box;         // the box enclosure of x(t_k)
+};
+#line 383 "lit/lohner.nw"
+    
+#line 486 "lit/lohner.nw"
+std::optional<IvpStep> step(State& s, double& h, double t_end, double h_cap, IvpResult& res) const;
+double predict_step(const std::vector<IVector>& point_coeff) const;
+std::optional<IVector> apriori(const std::vector<IVector>& box_coeff, double t, double t1) const;
+#line 384 "lit/lohner.nw"
+    Fn f_;
+    LohnerOptions o_;
+};
+
+template <class Fn> using TMoAWAIntegrator = LohnerIntegrator<Fn>;
+#line 404 "lit/lohner.nw"
+template <class Fn>
+IvpResult LohnerIntegrator<Fn>::integrate(const IVector& x0, double t0, double t_end,
+                                          std::vector<std::string> names) const {
+    check_ivp_input(o_, x0, t0, t_end);
+    const auto cpu_start = thread_cpu_seconds();
+    IvpResult res;
+    
+#line 432 "lit/lohner.nw"
+if (names.empty())
+    for (Eigen::Index i = 0; i < x0.size(); ++i) names.push_back("x" + std::to_string(i));
+if (static_cast<Eigen::Index>(names.size()) != x0.size())
+    throw std::invalid_argument("verimob::LohnerIntegrator: " + std::to_string(names.size()) +
+                                " names for " + std::to_string(x0.size()) + " states");
+res.names = std::move(names);
+res.t0 = t0;
+res.initial = x0;
+#line 411 "lit/lohner.nw"
+    
+#line 424 "lit/lohner.nw"
+const Eigen::Index n = x0.size();
+State s{t0, mid(x0), Eigen::MatrixXd::Zero(n, n), x0 - mid(x0).template cast<Interval>(),
+        Eigen::MatrixXd::Identity(n, n), IVector::Zero(n), x0};
+if (o_.set == SetRepresentation::Doubleton) s.C = Eigen::MatrixXd::Identity(n, n);
+else std::swap(s.r0, s.r);                       // fold the initial box into r
+#line 412 "lit/lohner.nw"
+    double h = o_.h_max;
+    std::vector<double> accepted;
+    while (s.t < t_end) {
+        
+#line 448 "lit/lohner.nw"
+std::optional<IvpStep> step;
+try {
+    step = this->step(s, h, t_end, accepted.empty() ? o_.h_max : 2.0 * accepted.back(), res);
+} catch (const std::exception& e) {
+    res.status = IvpStatus::EvaluationError;
+    res.message = std::string("at t = ") + std::to_string(s.t) + ": " + e.what();
+}
+if (!step) break;
+accepted.push_back(step->t1 - step->t0);
+res.steps.push_back(*step);
+#line 462 "lit/lohner.nw"
+if (max_width(step->enclosure) > o_.max_width) {
+    res.status = IvpStatus::WidthLimit;
+    res.message = "width " + std::to_string(max_width(step->enclosure)) + " at t = " +
+                  std::to_string(step->t1);
+    break;
+}
+if (static_cast<int>(accepted.size()) > o_.stall_steps) {
+    std::vector<double> sorted(accepted);
+    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+    const double median = sorted[sorted.size() / 2];
+    const bool collapsed = std::all_of(accepted.end() - o_.stall_steps, accepted.end(),
+                                       [&](double hk) { return hk < o_.stall_ratio * median; });
+    if (collapsed) {
+        res.status = IvpStatus::Stalled;
+        res.message = "the last " + std::to_string(o_.stall_steps) + " steps were below " +
+                      std::to_string(o_.stall_ratio) + " x the median step " + std::to_string(median);
+        break;
+    }
+}
+#line 416 "lit/lohner.nw"
+    }
+    res.t_reached = s.t;
+    res.cpu_seconds = thread_cpu_seconds() - cpu_start;
+    return res;
+}
+#line 498 "lit/lohner.nw"
+template <class Fn>
+std::optional<IvpStep> LohnerIntegrator<Fn>::step(State& s, double& h, double t_end, double h_cap,
+                                                  IvpResult& res) const {
+    const int p = o_.order;
+    const std::vector<IVector> pc = taylor_coefficients(f_, IVector(s.m.template cast<Interval>()), Interval(s.t), p);
+    const TaylorJacobians<Interval> bj = taylor_coefficient_jacobians(f_, s.box, Interval(s.t), p - 1);
+    h = std::min({predict_step(pc), h_cap, o_.h_max, t_end - s.t});
+    for (double ts : o_.stop_at)                  // end exactly on the next output time
+        if (ts > s.t && ts < t_end) { h = std::min(h, ts - s.t); t_end = std::min(t_end, ts); }
+    std::optional<IVector> y;
+    double t1 = t_end;
+    
+#line 519 "lit/lohner.nw"
+for (;;) {
+    t1 = (t_end - s.t <= h) ? t_end : s.t + h;
+    y = apriori(bj.coeff, s.t, t1);
+    if (y) break;
+    h *= 0.5;
+    if (h < o_.h_min) {
+        res.status = IvpStatus::NoAprioriEnclosure;
+        res.message = "no a priori enclosure at t = " + std::to_string(s.t) + " down to h = " +
+                      std::to_string(h);
+        return std::nullopt;
+    }
+}
+#line 510 "lit/lohner.nw"
+    const Interval hI = Interval(t1) - Interval(s.t);
+    
+#line 622 "lit/lohner.nw"
+const Interval T(s.t, t1);
+const IVector z = pow(hI, p) * taylor_coefficients(f_, *y, T, p)[static_cast<std::size_t>(p)];
+IVector u = pc[static_cast<std::size_t>(p - 1)];
+IMatrix S = bj.jac[static_cast<std::size_t>(p - 1)];
+for (int i = p - 2; i >= 0; --i) {
+    u = (u * hI + pc[static_cast<std::size_t>(i)]).eval();
+    S = (S * hI + bj.jac[static_cast<std::size_t>(i)]).eval();
+}
+u += z;
+const IMatrix SA = S * s.A.template cast<Interval>(), SC = S * s.C.template cast<Interval>();
+const IVector direct = u + SC * s.r0 + SA * s.r;
+const Eigen::VectorXd m_new = mid(u);
+const Eigen::MatrixXd C_new = mid(SC);
+const SetRepresentation error_set = o_.set == SetRepresentation::Doubleton ? SetRepresentation::QR : o_.set;
+const Basis basis = next_basis(error_set, mid(SA), s.r);
+const IVector missed = (SC - C_new.template cast<Interval>()) * s.r0 + (u - m_new.template cast<Interval>());
+s.r = (basis.inverse * SA) * s.r + basis.inverse * missed;
+s.m = m_new;
+s.C = C_new;
+s.A = basis.A;
+s.box = intersect_or_first(direct, m_new.template cast<Interval>() + s.C.template cast<Interval>() * s.r0 +
+                                       s.A.template cast<Interval>() * s.r);
+#line 512 "lit/lohner.nw"
+    IvpStep out{s.t, t1, s.box, *y};
+    s.t = t1;
+    return out;
+}
+#line 544 "lit/lohner.nw"
+template <class Fn>
+std::optional<IVector> LohnerIntegrator<Fn>::apriori(const std::vector<IVector>& c, double t,
+                                                     double t1) const {
+    const int p = o_.order;
+    const Interval H(0.0, (Interval(t1) - Interval(t)).upper()), T(t, t1);
+    IVector poly = c[static_cast<std::size_t>(p - 1)];
+    for (int i = p - 2; i >= 0; --i) poly = (poly * H + c[static_cast<std::size_t>(i)]).eval();
+    const Interval Hp = pow(H, p);
+    IVector guess = inflate(poly, 0.1, 1e-12);
+    for (int attempt = 0; attempt < o_.apriori_tries; ++attempt) {
+        IVector y;
+        try {
+            y = poly + Hp * taylor_coefficients(f_, guess, T, p)[static_cast<std::size_t>(p)];
+        } catch (const std::domain_error&) {
+            return std::nullopt;
+        }
+        if (interior(y, guess)) return y;
+        guess = inflate(hull(y, guess), 0.2, 1e-12);
+    }
+    return std::nullopt;
+}
+#line 602 "lit/lohner.nw"
+template <class Fn>
+double LohnerIntegrator<Fn>::predict_step(const std::vector<IVector>& c) const {
+    double h = HUGE_VAL;
+    for (int i : {o_.order - 1, o_.order}) {
+        double norm = 0.0;
+        for (Eigen::Index j = 0; j < c[static_cast<std::size_t>(i)].size(); ++j)
+            norm = std::max(norm, mag(c[static_cast<std::size_t>(i)](j)));
+        if (norm > 0.0) h = std::min(h, std::pow(o_.tolerance / norm, 1.0 / i));
+    }
+    return std::max(0.9 * h, o_.h_min);
+}
+#line 666 "lit/lohner.nw"
+struct SplitResult {
+    std::vector<IVector> initial_pieces;
+    std::vector<IvpResult> pieces;
+    double t_reached = 0.0;
+    IvpStatus status = IvpStatus::Completed;   // of the piece that failed first
+    std::string message;
+    double wall_seconds = 0.0;
+    IVector hull_at(double t) const {
+        IVector h = pieces.front().at(t);
+        for (std::size_t i = 1; i < pieces.size(); ++i) h = hull(h, pieces[i].at(t));
+        return h;
+    }
+};
+#line 682 "lit/lohner.nw"
+template <class Fn>
+SplitResult integrate_split(const Fn& f, const IVector& x0, double t0, double t_end,
+                            LohnerOptions options, int max_pieces, int initial_pieces = 1,
+                            std::vector<std::string> names = {}) {
+    const auto wall_start = std::chrono::steady_clock::now();
+    SplitResult out;
+    auto run = [&](const IVector& piece) {
+        return LohnerIntegrator<Fn>(f, options).integrate(piece, t0, t_end, names);
+    };
+    
+#line 709 "lit/lohner.nw"
+Eigen::Index wide = 0;
+for (Eigen::Index i = 1; i < x0.size(); ++i)
+    if (width(x0(i)) > width(x0(wide))) wide = i;
+const int k0 = std::max(1, initial_pieces);
+for (int j = 0; j < k0; ++j) {
+    IVector piece = x0;                 // bounds j/k0 of the way across, rounded outward
+    const Interval a = x0(wide).lower() + (Interval(x0(wide).upper()) - x0(wide).lower()) * (double(j) / k0);
+    const Interval b = x0(wide).lower() + (Interval(x0(wide).upper()) - x0(wide).lower()) * (double(j + 1) / k0);
+    piece(wide) = Interval(j == 0 ? x0(wide).lower() : a.lower(), j == k0 - 1 ? x0(wide).upper() : b.upper());
+    out.initial_pieces.push_back(piece);
+}
+out.pieces.resize(out.initial_pieces.size());
+{
+    std::thread second([&] { for (std::size_t j = 1; j < out.pieces.size(); j += 2) out.pieces[j] = run(out.initial_pieces[j]); });
+    for (std::size_t j = 0; j < out.pieces.size(); j += 2) out.pieces[j] = run(out.initial_pieces[j]);
+    second.join();
+}
+#line 692 "lit/lohner.nw"
+    for (;;) {
+        
+#line 732 "lit/lohner.nw"
+std::size_t worst = 0;
+double first_end = HUGE_VAL;
+for (std::size_t i = 0; i < out.pieces.size(); ++i) {
+    const double te = out.pieces[i].completed() ? t_end : out.pieces[i].t_reached;
+    if (te < first_end) { first_end = te; worst = i; }
+}
+#line 694 "lit/lohner.nw"
+        if (first_end >= t_end || static_cast<int>(out.pieces.size()) >= max_pieces) break;
+        
+#line 741 "lit/lohner.nw"
+const IVector box = out.initial_pieces[worst];
+Eigen::Index k = 0;
+for (Eigen::Index i = 1; i < box.size(); ++i)
+    if (width(box(i)) > width(box(k))) k = i;
+IVector left = box, right = box;
+std::tie(left(k), right(k)) = bisect(box(k));
+IvpResult right_result;
+std::thread other([&] { right_result = run(right); });
+IvpResult left_result = run(left);
+other.join();
+out.initial_pieces[worst] = left;
+out.pieces[worst] = std::move(left_result);
+out.initial_pieces.push_back(right);
+out.pieces.push_back(std::move(right_result));
+#line 696 "lit/lohner.nw"
+    }
+    
+#line 758 "lit/lohner.nw"
+out.t_reached = t_end;
+for (const IvpResult& r : out.pieces)
+    if (!r.completed() && r.t_reached <= out.t_reached) {
+        out.t_reached = r.t_reached;
+        out.status = r.status;
+        out.message = r.message;
+    }
+#line 698 "lit/lohner.nw"
+    out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    return out;
+}
+#line 818 "lit/lohner.nw"
+}  // namespace verimob

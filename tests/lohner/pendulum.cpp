@@ -1,0 +1,62 @@
+// Tangled from lit/lohner.nw by notangle; do not edit: edit lit/lohner.nw and run make tangle.
+#line 1141 "lit/lohner.nw"
+#include <catch2/catch.hpp>
+#include <random>
+#include "verimob/lohner.hpp"
+#include "verimob/models/double_pendulum_formula.hpp"
+#include "../support/big.hpp"
+#include "../support/ode_reference.hpp"
+using namespace verimob;
+using verimob::test::Big;
+
+namespace {
+IVector paper_initial_value() {
+    IVector x0(4);
+    const Interval pi = pi_interval();
+    x0 << 3.0 * pi / 4.0 * Interval("[0.99, 1.01]"), -11.0 * pi / 20.0, 0.43_iv, 0.67_iv;
+    return x0;
+}
+#line 1181 "lit/lohner.nw"
+void check_against_references(const IvpResult& r) {
+    const IVector x0 = paper_initial_value();
+    std::vector<double> starts{x0(0).lower(), x0(0).upper(), mid(x0(0))};
+    std::mt19937_64 rng(2024);
+    std::uniform_real_distribution<double> u(x0(0).lower(), x0(0).upper());
+    for (int i = 0; i < 5; ++i) starts.push_back(u(rng));
+    const double h = std::ldexp(1.0, -12);
+    for (double psi1 : starts) {
+        const verimob::test::BigTrajectory ref(verimob::test::double_pendulum_big,
+            {Big(psi1), Big(mid(x0(1))), Big(mid(x0(2))), Big(mid(x0(3)))}, 0.0, h, r.t_reached + h);
+        int checked = 0;
+        for (const IvpStep& s : r.steps) {
+            const auto end = ref.at(s.t1);
+            for (int c = 0; c < 4; ++c) {
+                INFO("psi1(0) = " << psi1 << ", t = " << s.t1 << ", component " << c << ": " << s.enclosure(c));
+                REQUIRE(verimob::test::inside(end[static_cast<std::size_t>(c)], s.enclosure(c).lower(), s.enclosure(c).upper()));
+            }
+            for (double t = std::ceil(s.t0 / h) * h; t <= s.t1; t += h, ++checked) {
+                const auto v = ref.at(t);
+                for (int c = 0; c < 4; ++c)
+                    REQUIRE(verimob::test::inside(v[static_cast<std::size_t>(c)], s.range(c).lower(), s.range(c).upper()));
+            }
+        }
+        CHECK(checked > 100);
+    }
+}
+#line 1158 "lit/lohner.nw"
+}  // namespace
+
+TEST_CASE("double pendulum (formula): 200-bit solutions lie in every enclosure", "[lohner][pendulum]") {
+    const IvpResult r = LohnerIntegrator(DoublePendulumFormula{}).integrate(paper_initial_value(), 0.0, 2.0);
+    INFO("break-down at " << r.t_reached << ": " << to_string(r.status) << " " << r.message);
+    CHECK(r.t_reached > 0.4);
+    check_against_references(r);
+}
+
+TEST_CASE("double pendulum (transmission elements): 200-bit solutions lie in every enclosure", "[lohner][pendulum]") {
+    const ModelFamily<DoublePendulum, DoublePendulumParams> model;
+    const IvpResult r = LohnerIntegrator(model).integrate(paper_initial_value(), 0.0, 2.0);
+    INFO("break-down at " << r.t_reached << ": " << to_string(r.status) << " " << r.message);
+    CHECK(r.t_reached > 0.4);
+    check_against_references(r);
+}

@@ -1,0 +1,82 @@
+// Tangled from lit/lohner.nw by notangle; do not edit: edit lit/lohner.nw and run make tangle.
+#line 993 "lit/lohner.nw"
+#include <catch2/catch.hpp>
+#include "verimob/lohner.hpp"
+#include "../support/big.hpp"
+#include "../support/ode_reference.hpp"
+using namespace verimob;
+using verimob::test::Big;
+
+namespace {
+template <class Exact>
+double check_steps(const IvpResult& r, Exact exact) {       // returns the largest width seen
+    double w = 0.0;
+    for (const IvpStep& s : r.steps) {
+        const std::vector<Big> x = exact(s.t1);
+        for (std::size_t i = 0; i < x.size(); ++i) {
+            const Interval e = s.enclosure(static_cast<Eigen::Index>(i));
+            INFO("t = " << s.t1 << " component " << i << " enclosure " << e << " exact " << x[i].str());
+            REQUIRE(verimob::test::inside(x[i], e.lower(), e.upper()));
+        }
+        w = std::max(w, max_width(s.enclosure));
+    }
+    return w;
+}
+}  // namespace
+
+#line 1023 "lit/lohner.nw"
+TEST_CASE("harmonic oscillator: enclosures contain cos t, -sin t", "[lohner][point]") {
+    auto f = [](const auto& x, const auto&) { auto d = x; d(0) = x(1); d(1) = -x(0); return d; };
+    IVector x0(2); x0 << Interval(1.0), Interval(0.0);
+    const IvpResult r = LohnerIntegrator(f).integrate(x0, 0.0, 10.0);
+    REQUIRE(r.completed());
+    const double w = check_steps(r, [](double t) { return std::vector<Big>{cos(Big(t)), -sin(Big(t))}; });
+    INFO("largest width " << w << " in " << r.steps.size() << " steps");
+    CHECK(w < 1e-12);
+    CHECK(r.t_reached == 10.0);
+}
+
+TEST_CASE("exponential decay: enclosures contain exp(-t)", "[lohner][point]") {
+    auto f = [](const auto& x, const auto&) { return decltype(x.eval())(-x); };
+    IVector x0(1); x0 << Interval(1.0);
+    const IvpResult r = LohnerIntegrator(f).integrate(x0, 0.0, 5.0);
+    REQUIRE(r.completed());
+    const double w = check_steps(r, [](double t) { return std::vector<Big>{exp(-Big(t))}; });
+    CHECK(w < 1e-14);
+}
+#line 1050 "lit/lohner.nw"
+TEST_CASE("x' = x^2: enclosures contain 1/(1-t); break-down before the blow-up", "[lohner][point]") {
+    auto f = [](const auto& x, const auto&) { auto d = x; d(0) = sqr(x(0)); return d; };
+    IVector x0(1); x0 << Interval(1.0);
+    auto exact = [](double t) { return std::vector<Big>{Big(1.0) / (Big(1.0) - Big(t))}; };
+    const IvpResult r = LohnerIntegrator(f).integrate(x0, 0.0, 0.9);
+    REQUIRE(r.completed());
+    CHECK(check_steps(r, exact) < 1e-7);
+    const IvpResult b = LohnerIntegrator(f).integrate(x0, 0.0, 2.0);
+    CHECK_FALSE(b.completed());
+    CHECK(b.t_reached < 1.0);
+    CHECK(b.t_reached > 0.99);
+    CHECK_FALSE(b.message.empty());
+    check_steps(b, exact);
+}
+#line 1067 "lit/lohner.nw"
+TEST_CASE("Lorenz system: enclosures contain the 200-bit Taylor solution", "[lohner][point]") {
+    auto f = [](const auto& x, const auto&) {
+        using U = typename std::decay_t<decltype(x)>::Scalar;
+        const U beta = U(8.0) / U(3.0);
+        auto d = x;
+        d(0) = 10.0 * (x(1) - x(0));
+        d(1) = x(0) * (28.0 - x(2)) - x(1);
+        d(2) = x(0) * x(1) - beta * x(2);
+        return d;
+    };
+    IVector x0(3); x0 << Interval(1.0), Interval(1.0), Interval(1.0);
+    const IvpResult r = LohnerIntegrator(f).integrate(x0, 0.0, 1.0);
+    REQUIRE(r.completed());
+    const double w = check_steps(r, [](double t) {
+        return verimob::test::lorenz_taylor_big({Big(1.0), Big(1.0), Big(1.0)}, t,
+                                                std::max(1, static_cast<int>(t * 64)));
+    });
+    INFO("largest width " << w << " in " << r.steps.size() << " steps");
+    CHECK(w < 3e-6);
+}

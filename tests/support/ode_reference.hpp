@@ -1,0 +1,72 @@
+// Tangled from lit/lohner.nw by notangle; do not edit: edit lit/lohner.nw and run make tangle.
+#line 900 "lit/lohner.nw"
+// tests/support/ode_reference.hpp — 200-bit reference solutions for the ODE solver tests.
+#pragma once
+#include <functional>
+#include <vector>
+#include "big.hpp"
+
+namespace verimob::test {
+using BigVec = std::vector<Big>;
+#line 915 "lit/lohner.nw"
+using BigRhs = std::function<BigVec(const BigVec&)>;
+inline BigVec axpy(const BigVec& x, const Big& a, const BigVec& k) {
+    BigVec y(x);
+    for (std::size_t i = 0; i < x.size(); ++i) y[i] = x[i] + a * k[i];
+    return y;
+}
+inline BigVec rk4_step(const BigRhs& f, const BigVec& x, const Big& h) {
+    const Big half = h / Big(2.0);
+    const BigVec k1 = f(x), k2 = f(axpy(x, half, k1)), k3 = f(axpy(x, half, k2)), k4 = f(axpy(x, h, k3));
+    BigVec y(x);
+    for (std::size_t i = 0; i < x.size(); ++i)
+        y[i] = x[i] + h / Big(6.0) * (k1[i] + Big(2.0) * k2[i] + Big(2.0) * k3[i] + k4[i]);
+    return y;
+}
+// A trajectory on the grid t0 + j h, j = 0..steps, with off-grid values by one partial step.
+struct BigTrajectory {
+    BigRhs f; double t0, h; std::vector<BigVec> grid;
+    BigTrajectory(BigRhs rhs, BigVec x0, double t0_, double h_, double t_end) : f(std::move(rhs)), t0(t0_), h(h_) {
+        grid.push_back(std::move(x0));
+        while (t0 + h * double(grid.size() - 1) < t_end) grid.push_back(rk4_step(f, grid.back(), Big(h)));
+    }
+    BigVec at(double t) const {
+        const std::size_t j = std::min(grid.size() - 1, static_cast<std::size_t>((t - t0) / h));
+        const Big rest = Big(t) - Big(t0) - Big(h) * Big(double(j));
+        return cmp(rest, 0.0) == 0 ? grid[j] : rk4_step(f, grid[j], rest);
+    }
+};
+#line 945 "lit/lohner.nw"
+inline BigVec double_pendulum_big(const BigVec& x) {      // m1 = m2 = l1 = l2 = 1, g = 9.81
+    const Big g("9.81"), one(1.0), two(2.0);
+    const Big s1 = sin(x[0]), s2 = sin(x[1]), c2 = cos(x[1]), s12 = sin(x[0] + x[1]);
+    const Big M11 = Big(3.0) + two * c2, M12 = one + c2, M22 = one;
+    const Big Q1 = s2 * (two * x[2] * x[3] + x[3] * x[3]) - two * g * s1 - g * s12;
+    const Big Q2 = -(s2 * x[2] * x[2]) - g * s12;
+    const Big det = M11 * M22 - M12 * M12;
+    return {x[2], x[3], (M22 * Q1 - M12 * Q2) / det, (M11 * Q2 - M12 * Q1) / det};
+}
+#line 961 "lit/lohner.nw"
+inline BigVec lorenz_taylor_big(BigVec x, double t_end, int steps, int order = 40) {
+    const Big sigma(10.0), rho(28.0), beta = Big(8.0) / Big(3.0), h = Big(t_end) / Big(double(steps));
+    for (int s = 0; s < steps; ++s) {
+        std::vector<BigVec> c(3, BigVec(static_cast<std::size_t>(order + 1)));
+        for (int i = 0; i < 3; ++i) c[i][0] = x[static_cast<std::size_t>(i)];
+        for (int k = 0; k < order; ++k) {
+            Big xz(0.0), xy(0.0);
+            for (int j = 0; j <= k; ++j) { xz = xz + c[0][j] * c[2][k - j]; xy = xy + c[0][j] * c[1][k - j]; }
+            const Big kk(double(k + 1));
+            c[0][k + 1] = sigma * (c[1][k] - c[0][k]) / kk;
+            c[1][k + 1] = (rho * c[0][k] - xz - c[1][k]) / kk;
+            c[2][k + 1] = (xy - beta * c[2][k]) / kk;
+        }
+        for (int i = 0; i < 3; ++i) {                       // Horner in h
+            Big v = c[i][order];
+            for (int k = order - 1; k >= 0; --k) v = v * h + c[i][k];
+            x[static_cast<std::size_t>(i)] = v;
+        }
+    }
+    return x;
+}
+#line 911 "lit/lohner.nw"
+}  // namespace verimob::test
