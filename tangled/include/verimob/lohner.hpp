@@ -1,5 +1,5 @@
 // Tangled from lit/lohner.nw by notangle; do not edit: edit lit/lohner.nw and run make tangle.
-#line 780 "lit/lohner.nw"
+#line 810 "lit/lohner.nw"
 // verimob/lohner.hpp — verified IVP solver: interval Taylor series, Lohner's QR method.
 #pragma once
 #include <algorithm>
@@ -7,6 +7,7 @@
 #include <cmath>
 #include <ctime>
 #include <fstream>
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -21,13 +22,13 @@
 #include "verimob/linalg.hpp"
 
 namespace verimob {
-#line 772 "lit/lohner.nw"
+#line 802 "lit/lohner.nw"
 inline double thread_cpu_seconds() {
     timespec ts{};
     clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
     return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
-#line 571 "lit/lohner.nw"
+#line 575 "lit/lohner.nw"
 inline IVector inflate(const IVector& x, double rel, double abs_) {
     IVector y(x.size());
     for (Eigen::Index i = 0; i < x.size(); ++i) {
@@ -159,11 +160,12 @@ inline void check_ivp_input(const LohnerOptions& o, const IVector& x0, double t0
     for (Eigen::Index i = 0; i < x0.size(); ++i)
         if (!is_bounded(x0(i))) fail("initial component " + std::to_string(i) + " is unbounded");
 }
-#line 314 "lit/lohner.nw"
+#line 315 "lit/lohner.nw"
 struct IvpStep {
     double t0, t1;
     IVector enclosure;   // contains x(t1) for every initial value in the set
     IVector range;       // contains x(t) for every t in [t0, t1]
+    std::function<IVector(double)> inside;   // optional: a tighter enclosure at t in (t0, t1)
 };
 
 struct IvpResult {
@@ -179,12 +181,12 @@ struct IvpResult {
     IVector at(double t) const;
     void write_csv(const std::string& path) const;
 };
-#line 336 "lit/lohner.nw"
+#line 338 "lit/lohner.nw"
 inline IVector IvpResult::at(double t) const {
     if (t == t0) return initial;
     for (const IvpStep& s : steps) {
         if (t == s.t1) return s.enclosure;
-        if (s.t0 <= t && t < s.t1) return s.range;
+        if (s.t0 <= t && t < s.t1) return s.inside ? s.inside(t) : s.range;
     }
     throw std::out_of_range("verimob::IvpResult::at: t = " + std::to_string(t) +
                             " outside the verified interval [" + std::to_string(t0) + ", " +
@@ -209,7 +211,7 @@ inline void IvpResult::write_csv(const std::string& path) const {
         out << '\n';
     }
 }
-#line 374 "lit/lohner.nw"
+#line 376 "lit/lohner.nw"
 template <class Fn>
 class LohnerIntegrator {
 public:
@@ -219,7 +221,7 @@ public:
                         std::vector<std::string> names = {}) const;
 private:
     
-#line 392 "lit/lohner.nw"
+#line 394 "lit/lohner.nw"
 struct State {
     double t;
     Eigen::VectorXd m;   // the point \hat x_k
@@ -229,19 +231,19 @@ struct State {
     IVector r;           // the box r_k
     IVector box;         // the box enclosure of x(t_k)
 };
-#line 383 "lit/lohner.nw"
+#line 385 "lit/lohner.nw"
     
-#line 486 "lit/lohner.nw"
+#line 488 "lit/lohner.nw"
 std::optional<IvpStep> step(State& s, double& h, double t_end, double h_cap, IvpResult& res) const;
 double predict_step(const std::vector<IVector>& point_coeff) const;
 std::optional<IVector> apriori(const std::vector<IVector>& box_coeff, double t, double t1) const;
-#line 384 "lit/lohner.nw"
+#line 386 "lit/lohner.nw"
     Fn f_;
     LohnerOptions o_;
 };
 
 template <class Fn> using TMoAWAIntegrator = LohnerIntegrator<Fn>;
-#line 404 "lit/lohner.nw"
+#line 406 "lit/lohner.nw"
 template <class Fn>
 IvpResult LohnerIntegrator<Fn>::integrate(const IVector& x0, double t0, double t_end,
                                           std::vector<std::string> names) const {
@@ -249,7 +251,7 @@ IvpResult LohnerIntegrator<Fn>::integrate(const IVector& x0, double t0, double t
     const auto cpu_start = thread_cpu_seconds();
     IvpResult res;
     
-#line 432 "lit/lohner.nw"
+#line 434 "lit/lohner.nw"
 if (names.empty())
     for (Eigen::Index i = 0; i < x0.size(); ++i) names.push_back("x" + std::to_string(i));
 if (static_cast<Eigen::Index>(names.size()) != x0.size())
@@ -258,20 +260,20 @@ if (static_cast<Eigen::Index>(names.size()) != x0.size())
 res.names = std::move(names);
 res.t0 = t0;
 res.initial = x0;
-#line 411 "lit/lohner.nw"
+#line 413 "lit/lohner.nw"
     
-#line 424 "lit/lohner.nw"
+#line 426 "lit/lohner.nw"
 const Eigen::Index n = x0.size();
 State s{t0, mid(x0), Eigen::MatrixXd::Zero(n, n), x0 - mid(x0).template cast<Interval>(),
         Eigen::MatrixXd::Identity(n, n), IVector::Zero(n), x0};
 if (o_.set == SetRepresentation::Doubleton) s.C = Eigen::MatrixXd::Identity(n, n);
 else std::swap(s.r0, s.r);                       // fold the initial box into r
-#line 412 "lit/lohner.nw"
+#line 414 "lit/lohner.nw"
     double h = o_.h_max;
     std::vector<double> accepted;
     while (s.t < t_end) {
         
-#line 448 "lit/lohner.nw"
+#line 450 "lit/lohner.nw"
 std::optional<IvpStep> step;
 try {
     step = this->step(s, h, t_end, accepted.empty() ? o_.h_max : 2.0 * accepted.back(), res);
@@ -282,7 +284,7 @@ try {
 if (!step) break;
 accepted.push_back(step->t1 - step->t0);
 res.steps.push_back(*step);
-#line 462 "lit/lohner.nw"
+#line 464 "lit/lohner.nw"
 if (max_width(step->enclosure) > o_.max_width) {
     res.status = IvpStatus::WidthLimit;
     res.message = "width " + std::to_string(max_width(step->enclosure)) + " at t = " +
@@ -302,13 +304,13 @@ if (static_cast<int>(accepted.size()) > o_.stall_steps) {
         break;
     }
 }
-#line 416 "lit/lohner.nw"
+#line 418 "lit/lohner.nw"
     }
     res.t_reached = s.t;
     res.cpu_seconds = thread_cpu_seconds() - cpu_start;
     return res;
 }
-#line 498 "lit/lohner.nw"
+#line 500 "lit/lohner.nw"
 template <class Fn>
 std::optional<IvpStep> LohnerIntegrator<Fn>::step(State& s, double& h, double t_end, double h_cap,
                                                   IvpResult& res) const {
@@ -321,7 +323,7 @@ std::optional<IvpStep> LohnerIntegrator<Fn>::step(State& s, double& h, double t_
     std::optional<IVector> y;
     double t1 = t_end;
     
-#line 519 "lit/lohner.nw"
+#line 523 "lit/lohner.nw"
 for (;;) {
     t1 = (t_end - s.t <= h) ? t_end : s.t + h;
     y = apriori(bj.coeff, s.t, t1);
@@ -334,12 +336,14 @@ for (;;) {
         return std::nullopt;
     }
 }
-#line 510 "lit/lohner.nw"
+#line 512 "lit/lohner.nw"
     const Interval hI = Interval(t1) - Interval(s.t);
     
-#line 622 "lit/lohner.nw"
+#line 626 "lit/lohner.nw"
+State next = s;
 const Interval T(s.t, t1);
-const IVector z = pow(hI, p) * taylor_coefficients(f_, *y, T, p)[static_cast<std::size_t>(p)];
+const IVector fp = taylor_coefficients(f_, *y, T, p)[static_cast<std::size_t>(p)];
+const IVector z = pow(hI, p) * fp;
 IVector u = pc[static_cast<std::size_t>(p - 1)];
 IMatrix S = bj.jac[static_cast<std::size_t>(p - 1)];
 for (int i = p - 2; i >= 0; --i) {
@@ -354,18 +358,35 @@ const Eigen::MatrixXd C_new = mid(SC);
 const SetRepresentation error_set = o_.set == SetRepresentation::Doubleton ? SetRepresentation::QR : o_.set;
 const Basis basis = next_basis(error_set, mid(SA), s.r);
 const IVector missed = (SC - C_new.template cast<Interval>()) * s.r0 + (u - m_new.template cast<Interval>());
-s.r = (basis.inverse * SA) * s.r + basis.inverse * missed;
-s.m = m_new;
-s.C = C_new;
-s.A = basis.A;
-s.box = intersect_or_first(direct, m_new.template cast<Interval>() + s.C.template cast<Interval>() * s.r0 +
-                                       s.A.template cast<Interval>() * s.r);
-#line 512 "lit/lohner.nw"
-    IvpStep out{s.t, t1, s.box, *y};
+next.r = (basis.inverse * SA) * s.r + basis.inverse * missed;
+next.m = m_new;
+next.C = C_new;
+next.A = basis.A;
+next.box = intersect_or_first(direct, m_new.template cast<Interval>() + next.C.template cast<Interval>() * s.r0 +
+                                          next.A.template cast<Interval>() * next.r);
+#line 514 "lit/lohner.nw"
+    IvpStep out{s.t, t1, next.box, *y, {}};
+    
+#line 661 "lit/lohner.nw"
+out.inside = [pc, jac = bj.jac, fp, old = s, y = *y, p](double t) {
+    const Interval tau = Interval(t) - Interval(old.t);
+    IVector uu = pc[static_cast<std::size_t>(p - 1)];
+    IMatrix SS = jac[static_cast<std::size_t>(p - 1)];
+    for (int i = p - 2; i >= 0; --i) {
+        uu = (uu * tau + pc[static_cast<std::size_t>(i)]).eval();
+        SS = (SS * tau + jac[static_cast<std::size_t>(i)]).eval();
+    }
+    uu += pow(tau, p) * fp;
+    const IVector x = uu + (SS * old.C.template cast<Interval>()) * old.r0 +
+                      (SS * old.A.template cast<Interval>()) * old.r;
+    return intersect_or_first(x, y);
+};
+#line 516 "lit/lohner.nw"
+    s = next;
     s.t = t1;
     return out;
 }
-#line 544 "lit/lohner.nw"
+#line 548 "lit/lohner.nw"
 template <class Fn>
 std::optional<IVector> LohnerIntegrator<Fn>::apriori(const std::vector<IVector>& c, double t,
                                                      double t1) const {
@@ -387,7 +408,7 @@ std::optional<IVector> LohnerIntegrator<Fn>::apriori(const std::vector<IVector>&
     }
     return std::nullopt;
 }
-#line 602 "lit/lohner.nw"
+#line 606 "lit/lohner.nw"
 template <class Fn>
 double LohnerIntegrator<Fn>::predict_step(const std::vector<IVector>& c) const {
     double h = HUGE_VAL;
@@ -399,7 +420,7 @@ double LohnerIntegrator<Fn>::predict_step(const std::vector<IVector>& c) const {
     }
     return std::max(0.9 * h, o_.h_min);
 }
-#line 666 "lit/lohner.nw"
+#line 696 "lit/lohner.nw"
 struct SplitResult {
     std::vector<IVector> initial_pieces;
     std::vector<IvpResult> pieces;
@@ -413,7 +434,7 @@ struct SplitResult {
         return h;
     }
 };
-#line 682 "lit/lohner.nw"
+#line 712 "lit/lohner.nw"
 template <class Fn>
 SplitResult integrate_split(const Fn& f, const IVector& x0, double t0, double t_end,
                             LohnerOptions options, int max_pieces, int initial_pieces = 1,
@@ -424,7 +445,7 @@ SplitResult integrate_split(const Fn& f, const IVector& x0, double t0, double t_
         return LohnerIntegrator<Fn>(f, options).integrate(piece, t0, t_end, names);
     };
     
-#line 709 "lit/lohner.nw"
+#line 739 "lit/lohner.nw"
 Eigen::Index wide = 0;
 for (Eigen::Index i = 1; i < x0.size(); ++i)
     if (width(x0(i)) > width(x0(wide))) wide = i;
@@ -442,20 +463,20 @@ out.pieces.resize(out.initial_pieces.size());
     for (std::size_t j = 0; j < out.pieces.size(); j += 2) out.pieces[j] = run(out.initial_pieces[j]);
     second.join();
 }
-#line 692 "lit/lohner.nw"
+#line 722 "lit/lohner.nw"
     for (;;) {
         
-#line 732 "lit/lohner.nw"
+#line 762 "lit/lohner.nw"
 std::size_t worst = 0;
 double first_end = HUGE_VAL;
 for (std::size_t i = 0; i < out.pieces.size(); ++i) {
     const double te = out.pieces[i].completed() ? t_end : out.pieces[i].t_reached;
     if (te < first_end) { first_end = te; worst = i; }
 }
-#line 694 "lit/lohner.nw"
+#line 724 "lit/lohner.nw"
         if (first_end >= t_end || static_cast<int>(out.pieces.size()) >= max_pieces) break;
         
-#line 741 "lit/lohner.nw"
+#line 771 "lit/lohner.nw"
 const IVector box = out.initial_pieces[worst];
 Eigen::Index k = 0;
 for (Eigen::Index i = 1; i < box.size(); ++i)
@@ -470,10 +491,10 @@ out.initial_pieces[worst] = left;
 out.pieces[worst] = std::move(left_result);
 out.initial_pieces.push_back(right);
 out.pieces.push_back(std::move(right_result));
-#line 696 "lit/lohner.nw"
+#line 726 "lit/lohner.nw"
     }
     
-#line 758 "lit/lohner.nw"
+#line 788 "lit/lohner.nw"
 out.t_reached = t_end;
 for (const IvpResult& r : out.pieces)
     if (!r.completed() && r.t_reached <= out.t_reached) {
@@ -481,9 +502,9 @@ for (const IvpResult& r : out.pieces)
         out.status = r.status;
         out.message = r.message;
     }
-#line 698 "lit/lohner.nw"
+#line 728 "lit/lohner.nw"
     out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     return out;
 }
-#line 818 "lit/lohner.nw"
+#line 849 "lit/lohner.nw"
 }  // namespace verimob
