@@ -1,5 +1,5 @@
 // Tangled from lit/interval.nw by notangle; do not edit: edit lit/interval.nw and run make tangle.
-#line 1050 "lit/interval.nw"
+#line 1055 "lit/interval.nw"
 #include <catch2/catch.hpp>
 #include <cfenv>
 #include "verimob/interval.hpp"

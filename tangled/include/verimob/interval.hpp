@@ -1,5 +1,5 @@
 // Tangled from lit/interval.nw by notangle; do not edit: edit lit/interval.nw and run make tangle.
-#line 706 "lit/interval.nw"
+#line 711 "lit/interval.nw"
 // verimob/interval.hpp — verified interval arithmetic over double.
 #pragma once
 #include <algorithm>
@@ -48,7 +48,7 @@ inline double directed_mpfr(MpfrFunction f, double x, mpfr_rnd_t rnd) {
     f(s.res, s.arg, rnd);
     return mpfr_get_d(s.res, rnd);
 }
-#line 728 "lit/interval.nw"
+#line 733 "lit/interval.nw"
 }  // namespace detail
 using detail::BoostInterval;
 
@@ -58,7 +58,7 @@ public:
     using std::domain_error::domain_error;
 };
 
-#line 733 "lit/interval.nw"
+#line 738 "lit/interval.nw"
 class Interval {
 #line 195 "lit/interval.nw"
 public:
@@ -100,7 +100,7 @@ public:
     Interval& operator-=(const Interval& y);
     Interval& operator*=(const Interval& y);
     Interval& operator/=(const Interval& y);
-#line 735 "lit/interval.nw"
+#line 740 "lit/interval.nw"
 };
 
 #line 254 "lit/interval.nw"
@@ -206,9 +206,9 @@ inline std::pair<Interval, Interval> bisect(const Interval& x) {
     return {Interval(x.lower(), m), Interval(m, x.upper())};
 }
 
-#line 742 "lit/interval.nw"
+#line 747 "lit/interval.nw"
 namespace detail {
-#line 600 "lit/interval.nw"
+#line 605 "lit/interval.nw"
 // Parses a number starting at s[pos] (after blanks), rounding in direction rnd; advances pos.
 inline double parse_decimal(const std::string& s, std::size_t& pos, mpfr_rnd_t rnd) {
     MpfrScratch& m = mpfr_scratch();
@@ -222,7 +222,7 @@ inline double parse_decimal(const std::string& s, std::size_t& pos, mpfr_rnd_t r
     pos += static_cast<std::size_t>(end - begin);
     return mpfr_get_d(m.res, rnd);
 }
-#line 671 "lit/interval.nw"
+#line 676 "lit/interval.nw"
 inline std::string format_bound(double x, int digits, bool up) {
     if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
     MpfrScratch& m = mpfr_scratch();
@@ -231,9 +231,9 @@ inline std::string format_bound(double x, int digits, bool up) {
     mpfr_snprintf(buf, sizeof buf, up ? "%.*RUe" : "%.*RDe", digits - 1, m.arg);
     return buf;
 }
-#line 745 "lit/interval.nw"
+#line 750 "lit/interval.nw"
 }  // namespace detail
-#line 682 "lit/interval.nw"
+#line 687 "lit/interval.nw"
 inline std::string to_string(const Interval& x, int digits = 17) {
     digits = std::clamp(digits, 1, 40);
     return "[" + detail::format_bound(x.lower(), digits, false) + ", " +
@@ -244,7 +244,7 @@ inline std::ostream& operator<<(std::ostream& os, const Interval& x) {
     const auto p = os.precision();
     return os << to_string(x, p > 0 && p != 6 ? static_cast<int>(p) : 17);
 }
-#line 616 "lit/interval.nw"
+#line 621 "lit/interval.nw"
 inline Interval::Interval(std::string_view text) : b_(0.0, 0.0) {
     const std::string s(text);
     std::size_t pos = 0;
@@ -278,12 +278,12 @@ inline Interval::Interval(std::string_view text) : b_(0.0, 0.0) {
     check_bounds(lo, hi);
     b_ = BoostInterval(lo, hi, true);
 }
-#line 656 "lit/interval.nw"
+#line 661 "lit/interval.nw"
 inline namespace literals {
 inline Interval operator""_iv(const char* digits) { return Interval(std::string_view(digits)); }
 }
 
-#line 750 "lit/interval.nw"
+#line 755 "lit/interval.nw"
 inline Interval pi_interval();
 namespace detail {
 #line 416 "lit/interval.nw"
@@ -303,14 +303,14 @@ inline Interval checked_overflow(const Interval& r, const char* fn, const Interv
         throw IntervalError(std::string("verimob::") + fn + ": overflow for argument " + describe(x));
     return r;
 }
-#line 524 "lit/interval.nw"
+#line 529 "lit/interval.nw"
 // true if [x] may contain c + k*period for some integer k (never a false "no")
 inline bool may_contain_grid_point(const Interval& x, const Interval& c, const Interval& period) {
     const double k_lo = std::ceil(((Interval(x.lower()) - c) / period).lower());
     const double k_hi = std::floor(((Interval(x.upper()) - c) / period).upper());
     return k_lo <= k_hi;
 }
-#line 754 "lit/interval.nw"
+#line 759 "lit/interval.nw"
 }  // namespace detail
 #line 435 "lit/interval.nw"
 inline Interval exp(const Interval& x) {
@@ -344,7 +344,7 @@ inline Interval pow(const Interval& x, int n) {
     if (n < 0) return 1.0 / pow(x, -n);
     return checked_result(boost::numeric::pow(x.boost(), n), "^", x, Interval(double(n)));
 }
-#line 486 "lit/interval.nw"
+#line 489 "lit/interval.nw"
 inline Interval pow(const Interval& x, const Interval& y) {
     detail::require_domain(x.lower() > 0.0 || (x.lower() == 0.0 && y.lower() > 0.0), "pow", x,
                            "(0, inf), or [0, inf) for a positive exponent");
@@ -360,7 +360,9 @@ inline Interval pow(const Interval& x, const Interval& y) {
     mpfr_clear(e);
     return detail::checked_overflow(Interval(lo, hi), "pow", x);
 }
-#line 533 "lit/interval.nw"
+// Without this overload pow(x, 2.5) would convert 2.5 to the int 2 and pick pow(x, int).
+inline Interval pow(const Interval& x, double y) { return pow(x, Interval(y)); }
+#line 538 "lit/interval.nw"
 inline Interval sin(const Interval& x) {
     const Interval p = pi_interval(), two_pi = 2.0 * p, half_pi = 0.5 * p;
     if (!is_bounded(x) || !certainly_less(Interval(width(x)), two_pi)) return Interval(-1.0, 1.0);
@@ -383,14 +385,14 @@ inline Interval cos(const Interval& x) {
     if (detail::may_contain_grid_point(x, p, two_pi)) lo = -1.0;
     return Interval(std::max(lo, -1.0), std::min(hi, 1.0));
 }
-#line 562 "lit/interval.nw"
+#line 567 "lit/interval.nw"
 inline Interval tan(const Interval& x) {
     const Interval p = pi_interval();
     if (!is_bounded(x) || detail::may_contain_grid_point(x, 0.5 * p, p))
         throw IntervalError("verimob::tan: argument " + describe(x) + " may contain a pole pi/2 + k pi");
     return detail::increasing(mpfr_tan, x);
 }
-#line 574 "lit/interval.nw"
+#line 579 "lit/interval.nw"
 inline Interval pi_interval() {
     static const Interval p = [] {
         mpfr_t x; mpfr_init2(x, 53);
@@ -401,7 +403,7 @@ inline Interval pi_interval() {
     }();
     return p;
 }
-#line 954 "lit/interval.nw"
+#line 959 "lit/interval.nw"
 template <> struct Constants<Interval> {
     static Interval decimal(std::string_view text) { return Interval(text); }
     static Interval pi() { return pi_interval(); }
@@ -409,5 +411,5 @@ template <> struct Constants<Interval> {
 static_assert(Scalar<double>);
 static_assert(Scalar<Interval>);
 
-#line 762 "lit/interval.nw"
+#line 767 "lit/interval.nw"
 }  // namespace verimob

@@ -1,5 +1,5 @@
 // Tangled from lit/lohner.nw by notangle; do not edit: edit lit/lohner.nw and run make tangle.
-#line 810 "lit/lohner.nw"
+#line 815 "lit/lohner.nw"
 // verimob/lohner.hpp — verified IVP solver: interval Taylor series, Lohner's QR method.
 #pragma once
 #include <algorithm>
@@ -22,13 +22,13 @@
 #include "verimob/linalg.hpp"
 
 namespace verimob {
-#line 802 "lit/lohner.nw"
+#line 807 "lit/lohner.nw"
 inline double thread_cpu_seconds() {
     timespec ts{};
     clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
     return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
-#line 575 "lit/lohner.nw"
+#line 580 "lit/lohner.nw"
 inline IVector inflate(const IVector& x, double rel, double abs_) {
     IVector y(x.size());
     for (Eigen::Index i = 0; i < x.size(); ++i) {
@@ -236,7 +236,8 @@ struct State {
 #line 488 "lit/lohner.nw"
 std::optional<IvpStep> step(State& s, double& h, double t_end, double h_cap, IvpResult& res) const;
 double predict_step(const std::vector<IVector>& point_coeff) const;
-std::optional<IVector> apriori(const std::vector<IVector>& box_coeff, double t, double t1) const;
+std::optional<IVector> apriori(const std::vector<IVector>& box_coeff, double t, double t1,
+                               std::string& why) const;
 #line 386 "lit/lohner.nw"
     Fn f_;
     LohnerOptions o_;
@@ -310,7 +311,7 @@ if (static_cast<int>(accepted.size()) > o_.stall_steps) {
     res.cpu_seconds = thread_cpu_seconds() - cpu_start;
     return res;
 }
-#line 500 "lit/lohner.nw"
+#line 501 "lit/lohner.nw"
 template <class Fn>
 std::optional<IvpStep> LohnerIntegrator<Fn>::step(State& s, double& h, double t_end, double h_cap,
                                                   IvpResult& res) const {
@@ -321,25 +322,26 @@ std::optional<IvpStep> LohnerIntegrator<Fn>::step(State& s, double& h, double t_
     for (double ts : o_.stop_at)                  // end exactly on the next output time
         if (ts > s.t && ts < t_end) { h = std::min(h, ts - s.t); t_end = std::min(t_end, ts); }
     std::optional<IVector> y;
+    std::string why;
     double t1 = t_end;
     
-#line 523 "lit/lohner.nw"
+#line 525 "lit/lohner.nw"
 for (;;) {
     t1 = (t_end - s.t <= h) ? t_end : s.t + h;
-    y = apriori(bj.coeff, s.t, t1);
+    y = apriori(bj.coeff, s.t, t1, why);
     if (y) break;
     h *= 0.5;
     if (h < o_.h_min) {
         res.status = IvpStatus::NoAprioriEnclosure;
         res.message = "no a priori enclosure at t = " + std::to_string(s.t) + " down to h = " +
-                      std::to_string(h);
+                      std::to_string(h) + " (last reason: " + why + ")";
         return std::nullopt;
     }
 }
-#line 512 "lit/lohner.nw"
+#line 514 "lit/lohner.nw"
     const Interval hI = Interval(t1) - Interval(s.t);
     
-#line 626 "lit/lohner.nw"
+#line 631 "lit/lohner.nw"
 State next = s;
 const Interval T(s.t, t1);
 const IVector fp = taylor_coefficients(f_, *y, T, p)[static_cast<std::size_t>(p)];
@@ -364,10 +366,10 @@ next.C = C_new;
 next.A = basis.A;
 next.box = intersect_or_first(direct, m_new.template cast<Interval>() + next.C.template cast<Interval>() * s.r0 +
                                           next.A.template cast<Interval>() * next.r);
-#line 514 "lit/lohner.nw"
+#line 516 "lit/lohner.nw"
     IvpStep out{s.t, t1, next.box, *y, {}};
     
-#line 661 "lit/lohner.nw"
+#line 666 "lit/lohner.nw"
 out.inside = [pc, jac = bj.jac, fp, old = s, y = *y, p](double t) {
     const Interval tau = Interval(t) - Interval(old.t);
     IVector uu = pc[static_cast<std::size_t>(p - 1)];
@@ -381,15 +383,15 @@ out.inside = [pc, jac = bj.jac, fp, old = s, y = *y, p](double t) {
                       (SS * old.A.template cast<Interval>()) * old.r;
     return intersect_or_first(x, y);
 };
-#line 516 "lit/lohner.nw"
+#line 518 "lit/lohner.nw"
     s = next;
     s.t = t1;
     return out;
 }
-#line 548 "lit/lohner.nw"
+#line 551 "lit/lohner.nw"
 template <class Fn>
 std::optional<IVector> LohnerIntegrator<Fn>::apriori(const std::vector<IVector>& c, double t,
-                                                     double t1) const {
+                                                     double t1, std::string& why) const {
     const int p = o_.order;
     const Interval H(0.0, (Interval(t1) - Interval(t)).upper()), T(t, t1);
     IVector poly = c[static_cast<std::size_t>(p - 1)];
@@ -400,15 +402,17 @@ std::optional<IVector> LohnerIntegrator<Fn>::apriori(const std::vector<IVector>&
         IVector y;
         try {
             y = poly + Hp * taylor_coefficients(f_, guess, T, p)[static_cast<std::size_t>(p)];
-        } catch (const std::domain_error&) {
+        } catch (const std::exception& e) {          // e.g. a pivot not certainly positive
+            why = e.what();
             return std::nullopt;
         }
         if (interior(y, guess)) return y;
+        why = "the Picard test failed after " + std::to_string(attempt + 1) + " inflations";
         guess = inflate(hull(y, guess), 0.2, 1e-12);
     }
     return std::nullopt;
 }
-#line 606 "lit/lohner.nw"
+#line 611 "lit/lohner.nw"
 template <class Fn>
 double LohnerIntegrator<Fn>::predict_step(const std::vector<IVector>& c) const {
     double h = HUGE_VAL;
@@ -420,7 +424,7 @@ double LohnerIntegrator<Fn>::predict_step(const std::vector<IVector>& c) const {
     }
     return std::max(0.9 * h, o_.h_min);
 }
-#line 696 "lit/lohner.nw"
+#line 701 "lit/lohner.nw"
 struct SplitResult {
     std::vector<IVector> initial_pieces;
     std::vector<IvpResult> pieces;
@@ -434,7 +438,7 @@ struct SplitResult {
         return h;
     }
 };
-#line 712 "lit/lohner.nw"
+#line 717 "lit/lohner.nw"
 template <class Fn>
 SplitResult integrate_split(const Fn& f, const IVector& x0, double t0, double t_end,
                             LohnerOptions options, int max_pieces, int initial_pieces = 1,
@@ -445,7 +449,7 @@ SplitResult integrate_split(const Fn& f, const IVector& x0, double t0, double t_
         return LohnerIntegrator<Fn>(f, options).integrate(piece, t0, t_end, names);
     };
     
-#line 739 "lit/lohner.nw"
+#line 744 "lit/lohner.nw"
 Eigen::Index wide = 0;
 for (Eigen::Index i = 1; i < x0.size(); ++i)
     if (width(x0(i)) > width(x0(wide))) wide = i;
@@ -463,20 +467,20 @@ out.pieces.resize(out.initial_pieces.size());
     for (std::size_t j = 0; j < out.pieces.size(); j += 2) out.pieces[j] = run(out.initial_pieces[j]);
     second.join();
 }
-#line 722 "lit/lohner.nw"
+#line 727 "lit/lohner.nw"
     for (;;) {
         
-#line 762 "lit/lohner.nw"
+#line 767 "lit/lohner.nw"
 std::size_t worst = 0;
 double first_end = HUGE_VAL;
 for (std::size_t i = 0; i < out.pieces.size(); ++i) {
     const double te = out.pieces[i].completed() ? t_end : out.pieces[i].t_reached;
     if (te < first_end) { first_end = te; worst = i; }
 }
-#line 724 "lit/lohner.nw"
+#line 729 "lit/lohner.nw"
         if (first_end >= t_end || static_cast<int>(out.pieces.size()) >= max_pieces) break;
         
-#line 771 "lit/lohner.nw"
+#line 776 "lit/lohner.nw"
 const IVector box = out.initial_pieces[worst];
 Eigen::Index k = 0;
 for (Eigen::Index i = 1; i < box.size(); ++i)
@@ -491,10 +495,10 @@ out.initial_pieces[worst] = left;
 out.pieces[worst] = std::move(left_result);
 out.initial_pieces.push_back(right);
 out.pieces.push_back(std::move(right_result));
-#line 726 "lit/lohner.nw"
+#line 731 "lit/lohner.nw"
     }
     
-#line 788 "lit/lohner.nw"
+#line 793 "lit/lohner.nw"
 out.t_reached = t_end;
 for (const IvpResult& r : out.pieces)
     if (!r.completed() && r.t_reached <= out.t_reached) {
@@ -502,9 +506,9 @@ for (const IvpResult& r : out.pieces)
         out.status = r.status;
         out.message = r.message;
     }
-#line 728 "lit/lohner.nw"
+#line 733 "lit/lohner.nw"
     out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     return out;
 }
-#line 849 "lit/lohner.nw"
+#line 854 "lit/lohner.nw"
 }  // namespace verimob
