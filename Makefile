@@ -129,7 +129,7 @@ $(BUILD)/bench/%: $(BUILD)/obj/bench/%.o
 # span the book; doc/verimob.tex is the skeleton that \input's them.
 $(BUILD)/doc/chapters.tex: $(NW) | deps
 	@mkdir -p $(@D)
-	noweave -n -index $(NW) > $@
+	noweave -n -index $(NW) | tools/escape-chunk-names > $@
 
 doc: $(BUILD)/doc/chapters.tex examples
 	tools/weave-pdf

@@ -1,5 +1,5 @@
 // Tangled from lit/lohner.nw by notangle; do not edit: edit lit/lohner.nw and run make tangle.
-#line 1291 "lit/lohner.nw"
+#line 1331 "lit/lohner.nw"
 // The paper's Sec. 2.4: the double pendulum with an uncertain initial angle, Lohner's method.
 #include <cstdio>
 #include <fstream>
@@ -9,7 +9,7 @@
 using namespace verimob;
 
 namespace {
-#line 1317 "lit/lohner.nw"
+#line 1357 "lit/lohner.nw"
 IVector paper_initial_value() {
     const Interval pi = pi_interval();
     IVector x0(4);
@@ -17,7 +17,7 @@ IVector paper_initial_value() {
     return x0;
 }
 const std::vector<std::string> names{"psi1", "psi2", "psi1d", "psi2d"};
-#line 1327 "lit/lohner.nw"
+#line 1367 "lit/lohner.nw"
 struct Row {
     std::string model;
     double breakdown, cpu_04;
@@ -40,7 +40,7 @@ template <class Fn> Row run(const std::string& label, const std::string& csv, co
     }
     return row;
 }
-#line 1302 "lit/lohner.nw"
+#line 1342 "lit/lohner.nw"
 }  // namespace
 
 int main() {
@@ -52,7 +52,7 @@ int main() {
             DoublePendulumFormula{DoublePendulumParams{}, DeterminantForm::Expanded}),
     };
     
-#line 1352 "lit/lohner.nw"
+#line 1392 "lit/lohner.nw"
 std::printf("%-24s %10s %10s %6s %10s %10s %10s %10s  %s\n", "TMoAWA (order 20, QR)", "break-down",
             "CPU[0,.4]", "steps", "w(0.1)", "w(0.2)", "w(0.3)", "w(0.4)", "status");
 std::printf("%-24s %10.3f %10s %6s %10s %10s %10s %10s\n", "paper (SMARTMOBILE)", 0.420, "5 s", "-", "-",
@@ -62,10 +62,13 @@ for (const Row& r : rows) {
     std::printf("%-24s %10.3f %9.4fs %6zu %10.3e %10.3e %10.3e %10.3e  %s\n", r.model.c_str(), r.breakdown,
                 r.cpu_04, r.steps, r.width[0], r.width[1], r.width[2], r.width[3], r.status.c_str());
     char line[512];
-    std::snprintf(line, sizeof line, "%s & %.3f & %.3f & %zu & %.2e & %.2e & %.2e & %.2e \\\\\n",
-                  r.model.c_str(), r.breakdown, r.cpu_04, r.steps, r.width[0], r.width[1], r.width[2],
-                  r.width[3]);
+    std::snprintf(line, sizeof line, "%s & %.3f & %.3f & %zu", r.model.c_str(), r.breakdown, r.cpu_04, r.steps);
     tex << line;
+    for (double w : r.width) {                    // a time after break-down has no width
+        std::snprintf(line, sizeof line, w == HUGE_VAL ? " & --" : " & %.2e", w);
+        tex << line;
+    }
+    tex << " \\\\\n";
 }
-#line 1313 "lit/lohner.nw"
+#line 1353 "lit/lohner.nw"
 }

@@ -1,0 +1,45 @@
+// Tangled from lit/sundials.nw by notangle; do not edit: edit lit/sundials.nw and run make tangle.
+#line 1275 "lit/sundials.nw"
+// The double pendulum of Fig. 3 over [0, 10] s, Adams, rtol = atol = 1e-12.
+#include <cstdio>
+#include <fstream>
+#include "verimob/sundials_models.hpp"
+using namespace verimob;
+
+int main() {
+    const ModelFamily<DoublePendulum, DoublePendulumParams> pendulum;
+    const auto sys = ode_system(pendulum);
+    Eigen::VectorXd x0(4);
+    x0 << 3.0 * M_PI / 4.0, -11.0 * M_PI / 20.0, 0.43, 0.67;
+    CvodeSettings s;
+    s.method = Method::Adams;
+    s.rtol = s.atol = 1e-12;
+    const Trajectory tr = integrate(sys, x0, 0.0, Output::at(time_grid(0.0, 10.0, 1000)), s);
+    tr.write_csv("pendulum.csv");
+    
+#line 1297 "lit/sundials.nw"
+const Trajectory steps = integrate(sys, x0, 0.0, Output::every_step(10.0), s);
+std::ofstream h("steps.csv");
+h << "t,h\n";
+for (std::size_t k = 1; k < steps.t.size(); ++k)
+    h << steps.t[k] << "," << steps.t[k] - steps.t[k - 1] << "\n";
+#line 1292 "lit/sundials.nw"
+    
+#line 1305 "lit/sundials.nw"
+const double g = mid(pendulum.params().g);
+auto energy = [&](const Eigen::VectorXd& x) {
+    const Eigen::VectorXd q = x.head(2), qd = x.tail(2);
+    const double kinetic = 0.5 * qd.dot(pendulum.mass_matrix(q) * qd);
+    return kinetic - 2.0 * g * std::cos(q(0)) - g * std::cos(q(0) + q(1));   // m1 = m2 = l1 = l2 = 1
+};
+double drift = 0.0;
+for (const auto& x : tr.x) drift = std::max(drift, std::fabs(energy(x) - energy(tr.x.front())));
+const auto& st = tr.stats;
+std::printf("Adams, rtol = atol = 1e-12, t in [0, 10]: %ld steps, %ld rhs evaluations, %ld Jacobians (AD), "
+            "%ld error test failures, last order %d\n",
+            st.steps, st.rhs_evals, st.jacobian_evals, st.error_test_failures, st.last_order);
+std::printf("psi1(10) = %.12f, psi2(10) = %.12f; energy %.12f, largest drift %.3g\n",
+    tr.x.back()(0),
+            tr.x.back()(1), energy(tr.x.front()), drift);
+#line 1293 "lit/sundials.nw"
+}
