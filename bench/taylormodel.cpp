@@ -1,0 +1,56 @@
+// Tangled from lit/taylormodel.nw by notangle; do not edit: edit lit/taylormodel.nw and run make tangle.
+#line 2892 "lit/taylormodel.nw"
+// make bench: Taylor-model arithmetic and the Taylor-model IVP solver.
+#include <chrono>
+#include <cstdio>
+#include "verimob/tm_ivp.hpp"
+#include "verimob/models/double_pendulum_formula.hpp"
+using namespace verimob;
+
+static IVector initial_box() {
+    const Interval pi = pi_interval();
+    IVector x0(4);
+    x0 << 3.0 * pi / 4.0 * Interval("[0.99, 1.01]"), -11.0 * pi / 20.0, 0.43_iv, 0.67_iv;
+    return x0;
+}
+#line 2923 "lit/taylormodel.nw"
+static void time_multiplication(int order, int vars) {
+    const TaylorSpace& s = TaylorSpace::get(order, vars);
+    TaylorModel a = TaylorModel::variable(order, vars, 0) * 0.3 + 1.0;
+    for (int i = 1; i < vars; ++i) a = a + 0.1 * TaylorModel::variable(order, vars, i);
+    a = exp(sin(a));                                   // a full polynomial
+    const int reps = std::max(20, static_cast<int>(2e6 / static_cast<double>(s.pair_count())));
+    TaylorModel c;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < reps; ++k) c = a * a;
+    const double us = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / reps * 1e6;
+    std::printf("%6d %5d %7zu %9zu %10.3f\n", order, vars, s.size(), s.pair_count(), us);
+}
+#line 2938 "lit/taylormodel.nw"
+template <class Fn> static void run_order(const char* label, const Fn& f, int order, bool ldb) {
+    TaylorModelIvpOptions o;
+    o.order = order;
+    o.tolerance = order <= 3 ? 1e-9 : order <= 5 ? 1e-11 : order <= 8 ? 1e-14 : 1e-16;
+    o.ldb_enclosures = ldb;
+    const TaylorModelIntegrator<Fn> s(f, o);
+    const IvpResult full = s.integrate(initial_box(), 0.0, 2.0);
+    const IvpResult part = s.integrate(initial_box(), 0.0, 0.4);
+    std::printf("%-22s order %2d tol %.0e: break-down %.3f s, CPU [0,0.4] %.3f s, %4zu steps, w(psi1) at 0.1..0.4:",
+                label, order, o.tolerance, full.t_reached, part.cpu_seconds, full.steps.size());
+    for (double t : {0.1, 0.2, 0.3, 0.4}) std::printf(" %.3e", t <= full.t_reached ? width(full.at(t)(0)) : HUGE_VAL);
+    std::printf("\n");
+}
+
+#line 2908 "lit/taylormodel.nw"
+int main() {
+    std::printf("Taylor-model multiplication (dense, product table), microseconds per product:\n");
+    std::printf("%6s %5s %7s %9s %10s\n", "order", "vars", "N", "pairs", "us/mult");
+    for (int vars : {1, 2, 4, 6})
+        for (int order : {3, 5, 8, 12}) time_multiplication(order, vars);
+    std::printf("\nTaylor-model solver on the transmission-element model (paper: RiOT order 5: 0.801 s in 285 s;"
+                " VSPODE 0.656 s in 10 s; CAPD here 0.544 s in 0.02 s; kv affine 0.558 s in 3.6 s):\n");
+    const ModelFamily<DoublePendulum, DoublePendulumParams> elements;
+    for (int order : {3, 5, 8, 12}) run_order("elements", elements, order, true);
+    run_order("elements, naive boxes", elements, 12, false);
+    run_order("formula", DoublePendulumFormula{}, 12, true);
+}

@@ -1,0 +1,71 @@
+// Tangled from lit/taylormodel.nw by notangle; do not edit: edit lit/taylormodel.nw and run make tangle.
+#line 2613 "lit/taylormodel.nw"
+// The paper's Sec. 2.4 with the Taylor-model solver (TMoRiOTIntegrator).
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include "verimob/tm_ivp.hpp"
+#include "verimob/models/double_pendulum_formula.hpp"
+using namespace verimob;
+
+namespace {
+#line 2639 "lit/taylormodel.nw"
+IVector paper_initial_value() {
+    const Interval pi = pi_interval();
+    IVector x0(4);
+    x0 << 3.0 * pi / 4.0 * Interval("[0.99, 1.01]"), -11.0 * pi / 20.0, 0.43_iv, 0.67_iv;
+    return x0;
+}
+const std::vector<std::string> names{"psi1", "psi2", "psi1d", "psi2d"};
+#line 2654 "lit/taylormodel.nw"
+struct Row {
+    std::string model;
+    double breakdown, cpu_04;
+    std::size_t steps;
+    std::string status;
+    double width[4];
+};
+
+template <class Fn> Row run(const std::string& label, const std::string& csv, const Fn& f, int pieces) {
+    const TaylorModelIvpOptions o;
+    const SplitResult full = integrate_split_tm(f, paper_initial_value(), 0.0, 2.0, o, pieces, names);
+    const SplitResult part = integrate_split_tm(f, paper_initial_value(), 0.0, 0.4, o, pieces, names);
+    full.pieces.front().write_csv(csv);
+    double cpu = 0.0;
+    std::size_t steps = 0;
+    for (const IvpResult& r : part.pieces) cpu += r.cpu_seconds;
+    for (const IvpResult& r : full.pieces) steps += r.steps.size();
+    Row row{label, full.t_reached, cpu, steps, to_string(full.status), {}};
+    for (int i = 0; i < 4; ++i) {
+        const double t = 0.1 * (i + 1);
+        row.width[i] = t <= full.t_reached ? width(full.hull_at(t)(0)) : HUGE_VAL;
+    }
+    return row;
+}
+#line 2624 "lit/taylormodel.nw"
+}  // namespace
+
+int main() {
+    const ModelFamily<DoublePendulum, DoublePendulumParams> elements;
+    const Row rows[] = {
+        run("transmission elements", "tm_elements.csv", elements, 1),
+        run("formula, factored det", "tm_formula.csv", DoublePendulumFormula{}, 1),
+        run("elements, 2 pieces", "tm_elements_split.csv", elements, 2),
+        run("formula, 2 pieces", "tm_formula_split.csv", DoublePendulumFormula{}, 2),
+    };
+    
+#line 2681 "lit/taylormodel.nw"
+std::printf("%-24s %10s %10s %6s %10s %10s %10s %10s  %s\n", "TMoRiOT (ours, order 12)", "break-down",
+            "CPU[0,.4]", "steps", "w(0.1)", "w(0.2)", "w(0.3)", "w(0.4)", "status");
+std::ofstream tex("table.tex");
+for (const Row& r : rows) {
+    std::printf("%-24s %10.3f %9.4fs %6zu %10.3e %10.3e %10.3e %10.3e  %s\n", r.model.c_str(), r.breakdown,
+                r.cpu_04, r.steps, r.width[0], r.width[1], r.width[2], r.width[3], r.status.c_str());
+    char line[512];
+    std::snprintf(line, sizeof line, "Taylor models, %s & %.3f & %.3f & %zu & %.2e & %.2e & %.2e & %.2e \\\\\n",
+                  r.model.c_str(), r.breakdown, r.cpu_04, r.steps, r.width[0], r.width[1], r.width[2],
+                  r.width[3]);
+    tex << line;
+}
+#line 2635 "lit/taylormodel.nw"
+}

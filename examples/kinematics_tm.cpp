@@ -1,0 +1,68 @@
+// Tangled from lit/taylormodel.nw by notangle; do not edit: edit lit/taylormodel.nw and run make tangle.
+#line 2772 "lit/taylormodel.nw"
+// The analogue of the paper's Table 3: a length through transmission elements, intervals vs Taylor models.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include "verimob/mobile_names.hpp"
+#include "verimob/taylor_model.hpp"
+using namespace verimob;
+
+namespace {
+#line 2795 "lit/taylormodel.nw"
+template <class T> T tip_distance(const T& L1, const T& L2, const T& p1, const T& p2) {
+    TMoFrame<T> K0, K1, K2, K3, K4;
+    TMoAngularVariable<T> psi1, psi2;
+    TMoVector<T> l1(T(0.0), T(0.0), -L1), l2(T(0.0), T(0.0), -L2);
+    TMoElementaryJoint<T> R1(K0, K1, psi1, xAxis), R2(K2, K3, psi2, xAxis);
+    TMoRigidLink<T> rod1(K1, K2, l1), rod2(K3, K4, l2);
+    TMoMassElement<T> Tip1(K2, T(1.0)), Tip2(K4, T(1.0));
+    TMoMapChain<T> Pend;
+    Pend << R1 << rod1 << Tip1 << R2 << rod2 << Tip2;
+    TMoVariableList<T> q;
+    q << psi1 << psi2;
+    TMoMechanicalSystem<T> S(q, Pend, K0, zAxis, T(9.81));
+    VectorX<T> qv(2), zero(2);
+    qv << p1, p2;
+    zero << T(0.0), T(0.0);
+    S.kinematics(qv, zero, zero);
+    const Vector3<T> r = K4.r();
+    return sqrt(r(0) * r(0) + r(1) * r(1) + r(2) * r(2));
+}
+#line 2823 "lit/taylormodel.nw"
+void row(const char* u_text, std::ofstream& tex) {
+    const Interval u(u_text), band = Interval(1.0) + Interval(-u.upper(), u.upper());
+    const Interval pi = pi_interval();
+    const Interval L = 1000.0 * band, P1 = 3.0 * pi / 4.0 * band, P2 = -11.0 * pi / 20.0 * band;
+    double lo = HUGE_VAL, hi = -HUGE_VAL;
+    const int k = 10;
+    for (int a = 0; a <= k; ++a) for (int b = 0; b <= k; ++b) for (int c = 0; c <= k; ++c) for (int d = 0; d <= k; ++d) {
+        auto at = [&](const Interval& x, int i) { return x.lower() + (x.upper() - x.lower()) * i / k; };
+        const double v = tip_distance(at(L, a), at(L, b), at(P1, c), at(P2, d));
+        lo = std::min(lo, v); hi = std::max(hi, v);
+    }
+    const Interval iv = tip_distance(L, L, P1, P2);
+    const int n = 8, m = 4;
+    const TaylorModel tm = tip_distance(TaylorModel::variable(n, m, 0, L), TaylorModel::variable(n, m, 1, L),
+                                        TaylorModel::variable(n, m, 2, P1), TaylorModel::variable(n, m, 3, P2));
+    const Interval naive = bound_naive(tm), ldb = bound_ldb(tm);
+    std::printf("+-%-5.0f%% [%9.3f, %9.3f]  %24s %24s %24s\n", 100.0 * mid(u), lo, hi, to_string(iv, 7).c_str(),
+                to_string(naive, 7).c_str(), to_string(ldb, 7).c_str());
+    char line[512];
+    auto down1 = [](double x) { return std::floor(10.0 * x) / 10.0; };      // outward to 0.1 mm
+    auto up1 = [](double x) { return std::ceil(10.0 * x) / 10.0; };
+    std::snprintf(line, sizeof line, "$\\pm%.0f\\%%$ & [%.1f, %.1f] & [%.1f, %.1f] & [%.1f, %.1f] & [%.1f, %.1f] \\\\\n",
+                  100.0 * mid(u), lo, hi, down1(iv.lower()), up1(iv.upper()), down1(naive.lower()),
+                  up1(naive.upper()), down1(ldb.lower()), up1(ldb.upper()));
+    tex << line;
+}
+#line 2784 "lit/taylormodel.nw"
+}  // namespace
+
+int main() {
+    std::ofstream tex("table.tex");
+    std::printf("%-8s %24s %24s %24s %24s\n", "uncert.", "sampled [mm]", "intervals [mm]",
+                "Taylor, naive [mm]", "Taylor, LDB [mm]");
+    for (const char* u : {"0.01", "0.1"}) row(u, tex);
+}

@@ -1,0 +1,337 @@
+// Tangled from lit/taylormodel.nw by notangle; do not edit: edit lit/taylormodel.nw and run make tangle.
+#line 2381 "lit/taylormodel.nw"
+// verimob/tm_ivp.hpp — verified IVP solver with Taylor models (COSY VI / RiOT type).
+#pragma once
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <tuple>
+#include <vector>
+
+#include "verimob/lohner.hpp"
+#include "verimob/taylor_model.hpp"
+
+namespace verimob {
+#line 1984 "lit/taylormodel.nw"
+struct TaylorModelIvpOptions {
+    int order = 12;                 // total order of the models in (s, tau)
+    double tolerance = 1e-16;       // target for the coefficients of tau-degree n
+    double h_min = 1e-5;
+    double h_max = 0.2;
+    double max_width = HUGE_VAL;
+    int picard_tries = 6;           // inflations of the remainder guess before halving
+    int stall_steps = 8;
+    double stall_ratio = 1e-2;
+    double thin = 1e-12;            // components narrower (relative) than this stay constants
+    bool ldb_enclosures = true;     // step-end boxes by the LDB (else naive)
+};
+#line 1999 "lit/taylormodel.nw"
+inline void check_tm_ivp_input(const TaylorModelIvpOptions& o, const IVector& x0, double t0, double t_end) {
+    auto fail = [](const std::string& what) {
+        throw std::invalid_argument("verimob::TaylorModelIntegrator: " + what);
+    };
+    if (o.order < 2 || o.order > 30) fail("order " + std::to_string(o.order) + " outside [2, 30]");
+    if (!(o.tolerance > 0.0)) fail("tolerance must be positive");
+    if (!(o.h_min > 0.0)) fail("minimum step h_min must be positive");
+    if (!(o.h_max >= o.h_min)) fail("h_max must be at least h_min");
+    if (o.picard_tries < 1) fail("picard_tries must be at least 1");
+    if (!std::isfinite(t0) || !std::isfinite(t_end)) fail("t0 and t_end must be finite");
+    if (!(t_end > t0)) fail("t_end " + std::to_string(t_end) + " is not after t0 " + std::to_string(t0));
+    if (x0.size() == 0) fail("empty initial value");
+    for (Eigen::Index i = 0; i < x0.size(); ++i)
+        if (!is_bounded(x0(i))) fail("initial component " + std::to_string(i) + " is unbounded");
+}
+#line 2248 "lit/taylormodel.nw"
+inline std::function<IVector(double)> inside_step(const VectorX<TaylorModel>& over, const IVector& range,
+                                                  double t0, double t1) {
+    auto models = std::make_shared<const VectorX<TaylorModel>>(over);
+    const Interval rho = (Interval(t1) - Interval(t0)) / 2.0;
+    return [models, range, rho, t0](double t) {
+        const Interval tau = (Interval(t) - Interval(t0)) / rho - 1.0;
+        const std::optional<Interval> in = intersect(tau, Interval(-1.0, 1.0));
+        if (!in) return range;
+        IVector x(models->size());
+        for (Eigen::Index i = 0; i < models->size(); ++i) {
+            const TaylorModel& m = (*models)(i);
+            const Interval b = bound_ldb(substitute(m, m.vars() - 1, *in), 4);
+            const std::optional<Interval> both = intersect(b, range(i));
+            x(i) = both ? *both : b;
+        }
+        return x;
+    };
+}
+#line 2017 "lit/taylormodel.nw"
+template <class Fn>
+class TaylorModelIntegrator {
+public:
+    explicit TaylorModelIntegrator(Fn f, TaylorModelIvpOptions options = {})
+        : f_(std::move(f)), o_(options) {}
+    const TaylorModelIvpOptions& options() const { return o_; }
+    IvpResult integrate(const IVector& x0, double t0, double t_end,
+                        std::vector<std::string> names = {}) const;
+    using TMVector = VectorX<TaylorModel>;
+    struct Step { TMVector x_end; IVector range; TMVector over; };
+    // One verified step from the models xk at t to t1 (no step size control).
+    std::optional<Step> flow(const TMVector& xk, double t, double t1) const {
+        const Interval rho = (Interval(t1) - Interval(t)) / 2.0;
+        const int vars = xk(0).vars();
+        const TaylorModel time = (TaylorModel::variable(o_.order, vars, vars - 1) + 1.0).scaled(rho).plus_constant(Interval(t));
+        return verify(xk, polynomial(xk, time, rho), time, rho);
+    }
+private:
+    
+#line 2044 "lit/taylormodel.nw"
+TMVector picard(const TMVector& xk, const TMVector& x, const TaylorModel& t, const Interval& rho) const;
+TMVector polynomial(const TMVector& xk, const TaylorModel& t, const Interval& rho) const;
+std::optional<Step> verify(const TMVector& xk, const TMVector& P, const TaylorModel& t,
+                           const Interval& rho) const;
+double truncation_size(const TMVector& P) const;
+#line 2036 "lit/taylormodel.nw"
+    Fn f_;
+    TaylorModelIvpOptions o_;
+};
+
+template <class Fn> using TMoRiOTIntegrator = TaylorModelIntegrator<Fn>;
+#line 2056 "lit/taylormodel.nw"
+template <class Fn>
+auto TaylorModelIntegrator<Fn>::picard(const TMVector& xk, const TMVector& x, const TaylorModel& t,
+                                       const Interval& rho) const -> TMVector {
+    const TMVector fx = f_(x, t);
+    const int tau = xk(0).is_constant_space() ? 0 : xk(0).vars() - 1;
+    TMVector y(x.size());
+    for (Eigen::Index i = 0; i < x.size(); ++i) {
+        const TaylorModel fi = fx(i).in_space(xk(0).space());
+        y(i) = xk(i) + verimob::integrate(fi, tau).scaled(rho);
+    }
+    return y;
+}
+#line 2071 "lit/taylormodel.nw"
+template <class Fn>
+auto TaylorModelIntegrator<Fn>::polynomial(const TMVector& xk, const TaylorModel& t,
+                                           const Interval& rho) const -> TMVector {
+    TMVector P = xk;
+    for (int j = 0; j <= o_.order; ++j) {
+        P = picard(xk, P, t, rho);
+        for (Eigen::Index i = 0; i < P.size(); ++i)
+            P(i) = TaylorModel::polynomial(o_.order, P(i).vars(), P(i).coefficients());
+    }
+    return P;
+}
+#line 2085 "lit/taylormodel.nw"
+template <class Fn>
+auto TaylorModelIntegrator<Fn>::verify(const TMVector& xk, const TMVector& P, const TaylorModel& t,
+                                       const Interval& rho) const -> std::optional<Step> {
+    const Eigen::Index d = P.size();
+    const TMVector first = picard(xk, P, t, rho);
+    IVector J(d);
+    for (Eigen::Index i = 0; i < d; ++i) {
+        const Interval g = (first(i) - P(i)).range();
+        const double w = 0.5 * width(g) + 1e-15 * (1.0 + mag(P(i).range()));
+        J(i) = g + Interval(-w, w);
+    }
+    for (int attempt = 0; attempt < o_.picard_tries; ++attempt) {
+        TMVector U(d);
+        for (Eigen::Index i = 0; i < d; ++i)
+            U(i) = TaylorModel::polynomial(o_.order, P(i).vars(), P(i).coefficients(), J(i));
+        const TMVector Z = picard(xk, U, t, rho);
+        IVector B(d);
+        for (Eigen::Index i = 0; i < d; ++i) B(i) = (Z(i) - P(i)).range();
+        if (interior(B, J)) {
+            
+#line 2116 "lit/taylormodel.nw"
+Step s{TMVector(d), IVector(d), TMVector(d)};
+const int tau = P(0).vars() - 1;
+for (Eigen::Index i = 0; i < d; ++i) {
+    s.over(i) = TaylorModel::polynomial(o_.order, P(i).vars(), P(i).coefficients(), B(i));
+    s.range(i) = s.over(i).range();
+    s.x_end(i) = substitute(s.over(i), tau, Interval(1.0));
+}
+return s;
+#line 2105 "lit/taylormodel.nw"
+        }
+        J = inflate(hull(J, B), 0.5, 1e-15);
+    }
+    return std::nullopt;
+}
+#line 2131 "lit/taylormodel.nw"
+template <class Fn>
+double TaylorModelIntegrator<Fn>::truncation_size(const TMVector& P) const {
+    double e = 0.0;
+    for (Eigen::Index i = 0; i < P.size(); ++i) {
+        const TaylorSpace& s = P(i).space();
+        const int tau = s.vars() - 1;
+        double sum = 0.0;
+        for (std::size_t k = s.first_of_degree(s.order() - 1); k < s.size(); ++k)
+            if (s.exponent(k, tau) >= s.order() - 1) sum += std::fabs(P(i).coefficients()[k]);
+        e = std::max(e, sum);
+    }
+    return e;
+}
+#line 2163 "lit/taylormodel.nw"
+template <class Fn>
+IvpResult TaylorModelIntegrator<Fn>::integrate(const IVector& x0, double t0, double t_end,
+                                               std::vector<std::string> names) const {
+    check_tm_ivp_input(o_, x0, t0, t_end);
+    const auto cpu_start = thread_cpu_seconds();
+    IvpResult res;
+    
+#line 2183 "lit/taylormodel.nw"
+if (names.empty())
+    for (Eigen::Index i = 0; i < x0.size(); ++i) names.push_back("x" + std::to_string(i));
+if (static_cast<Eigen::Index>(names.size()) != x0.size())
+    throw std::invalid_argument("verimob::TaylorModelIntegrator: " + std::to_string(names.size()) +
+                                " names for " + std::to_string(x0.size()) + " states");
+res.names = std::move(names);
+res.t0 = t0;
+res.initial = x0;
+#line 2170 "lit/taylormodel.nw"
+    
+#line 2150 "lit/taylormodel.nw"
+std::vector<Eigen::Index> uncertain;
+for (Eigen::Index i = 0; i < x0.size(); ++i)
+    if (width(x0(i)) > o_.thin * (1.0 + mag(x0(i)))) uncertain.push_back(i);
+const int vars = static_cast<int>(uncertain.size()) + 1;          // + normalised time
+TMVector xk(x0.size());
+for (Eigen::Index i = 0; i < x0.size(); ++i) {
+    const auto it = std::find(uncertain.begin(), uncertain.end(), i);
+    xk(i) = it == uncertain.end() ? TaylorModel::constant(o_.order, vars, x0(i))
+                                  : TaylorModel::variable(o_.order, vars, static_cast<int>(it - uncertain.begin()), x0(i));
+}
+#line 2171 "lit/taylormodel.nw"
+    double t = t0, h = o_.h_max;
+    std::vector<double> accepted;
+    while (t < t_end) {
+        
+#line 2200 "lit/taylormodel.nw"
+std::optional<Step> step;
+double t1 = t;
+std::string last_error;
+for (;;) {
+    t1 = (t_end - t <= h) ? t_end : t + h;
+    try {
+        
+#line 2225 "lit/taylormodel.nw"
+Interval rho = (Interval(t1) - Interval(t)) / 2.0;
+TaylorModel time = (TaylorModel::variable(o_.order, vars, vars - 1) + 1.0).scaled(rho).plus_constant(Interval(t));
+TMVector P = polynomial(xk, time, rho);
+const double e = truncation_size(P);
+if (e > o_.tolerance && t1 - t > o_.h_min) {
+    h = std::max(o_.h_min, (t1 - t) * 0.9 * std::pow(o_.tolerance / e, 1.0 / o_.order));
+    t1 = (t_end - t <= h) ? t_end : t + h;
+    rho = (Interval(t1) - Interval(t)) / 2.0;
+    time = (TaylorModel::variable(o_.order, vars, vars - 1) + 1.0).scaled(rho).plus_constant(Interval(t));
+    P = polynomial(xk, time, rho);
+}
+step = verify(xk, P, time, rho);
+#line 2207 "lit/taylormodel.nw"
+    } catch (const std::exception& e) {
+        last_error = e.what();
+    }
+    if (step) break;
+    h *= 0.5;
+    if (h < o_.h_min) break;
+}
+if (!step) {
+    res.status = last_error.empty() ? IvpStatus::NoAprioriEnclosure : IvpStatus::EvaluationError;
+    res.message = "no verified Picard enclosure at t = " + std::to_string(t) + " down to h = " +
+                  std::to_string(h) + (last_error.empty() ? "" : ": " + last_error);
+    break;
+}
+#line 2269 "lit/taylormodel.nw"
+IVector box(x0.size());
+for (Eigen::Index i = 0; i < x0.size(); ++i) {
+    const Interval ldb = o_.ldb_enclosures ? bound_ldb(step->x_end(i), 4) : step->x_end(i).range();
+    const std::optional<Interval> both = intersect(ldb, step->range(i));
+    box(i) = both ? *both : ldb;
+}
+res.steps.push_back(IvpStep{t, t1, box, step->range, inside_step(step->over, step->range, t, t1)});
+accepted.push_back(t1 - t);
+xk = step->x_end;
+t = t1;
+h = std::min(2.0 * (t1 - t0 > 0 ? accepted.back() : h), o_.h_max);
+#line 2287 "lit/taylormodel.nw"
+if (max_width(box) > o_.max_width) {
+    res.status = IvpStatus::WidthLimit;
+    res.message = "width " + std::to_string(max_width(box)) + " at t = " + std::to_string(t);
+    break;
+}
+if (static_cast<int>(accepted.size()) > o_.stall_steps) {
+    std::vector<double> sorted(accepted);
+    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+    const double median = sorted[sorted.size() / 2];
+    if (std::all_of(accepted.end() - o_.stall_steps, accepted.end(),
+                    [&](double hk) { return hk < o_.stall_ratio * median; })) {
+        res.status = IvpStatus::Stalled;
+        res.message = "the last " + std::to_string(o_.stall_steps) + " steps were below " +
+                      std::to_string(o_.stall_ratio) + " x the median step " + std::to_string(median);
+        break;
+    }
+}
+#line 2175 "lit/taylormodel.nw"
+    }
+    res.t_reached = t;
+    res.cpu_seconds = thread_cpu_seconds() - cpu_start;
+    return res;
+}
+#line 2317 "lit/taylormodel.nw"
+template <class Fn>
+SplitResult integrate_split_tm(const Fn& f, const IVector& x0, double t0, double t_end,
+                               TaylorModelIvpOptions options, int max_pieces,
+                               std::vector<std::string> names = {}) {
+    const auto wall_start = std::chrono::steady_clock::now();
+    SplitResult out;
+    auto run = [&](const IVector& piece) {
+        return TaylorModelIntegrator<Fn>(f, options).integrate(piece, t0, t_end, names);
+    };
+    out.initial_pieces.push_back(x0);
+    out.pieces.push_back(run(x0));
+    for (;;) {
+        
+#line 2345 "lit/taylormodel.nw"
+std::size_t worst = 0;
+double first_end = HUGE_VAL;
+for (std::size_t i = 0; i < out.pieces.size(); ++i) {
+    const double te = out.pieces[i].completed() ? t_end : out.pieces[i].t_reached;
+    if (te < first_end) { first_end = te; worst = i; }
+}
+#line 2330 "lit/taylormodel.nw"
+        if (first_end >= t_end || static_cast<int>(out.pieces.size()) >= max_pieces) break;
+        
+#line 2354 "lit/taylormodel.nw"
+const IVector box = out.initial_pieces[worst];
+Eigen::Index k = 0;
+for (Eigen::Index i = 1; i < box.size(); ++i)
+    if (width(box(i)) > width(box(k))) k = i;
+IVector left = box, right = box;
+std::tie(left(k), right(k)) = bisect(box(k));
+IvpResult right_result;
+std::thread other([&] { right_result = run(right); });
+IvpResult left_result = run(left);
+other.join();
+out.initial_pieces[worst] = left;
+out.pieces[worst] = std::move(left_result);
+out.initial_pieces.push_back(right);
+out.pieces.push_back(std::move(right_result));
+#line 2332 "lit/taylormodel.nw"
+    }
+    
+#line 2371 "lit/taylormodel.nw"
+out.t_reached = t_end;
+for (const IvpResult& r : out.pieces)
+    if (!r.completed() && r.t_reached <= out.t_reached) {
+        out.t_reached = r.t_reached;
+        out.status = r.status;
+        out.message = r.message;
+    }
+#line 2334 "lit/taylormodel.nw"
+    out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    return out;
+}
+#line 2409 "lit/taylormodel.nw"
+}  // namespace verimob
