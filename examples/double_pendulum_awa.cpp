@@ -1,5 +1,5 @@
 // Tangled from lit/lohner.nw by notangle; do not edit: edit lit/lohner.nw and run make tangle.
-#line 1331 "lit/lohner.nw"
+#line 1369 "lit/lohner.nw"
 // The paper's Sec. 2.4: the double pendulum with an uncertain initial angle, Lohner's method.
 #include <cstdio>
 #include <fstream>
@@ -9,7 +9,7 @@
 using namespace verimob;
 
 namespace {
-#line 1357 "lit/lohner.nw"
+#line 1395 "lit/lohner.nw"
 IVector paper_initial_value() {
     const Interval pi = pi_interval();
     IVector x0(4);
@@ -17,7 +17,7 @@ IVector paper_initial_value() {
     return x0;
 }
 const std::vector<std::string> names{"psi1", "psi2", "psi1d", "psi2d"};
-#line 1367 "lit/lohner.nw"
+#line 1405 "lit/lohner.nw"
 struct Row {
     std::string model;
     double breakdown, cpu_04;
@@ -40,7 +40,7 @@ template <class Fn> Row run(const std::string& label, const std::string& csv, co
     }
     return row;
 }
-#line 1342 "lit/lohner.nw"
+#line 1380 "lit/lohner.nw"
 }  // namespace
 
 int main() {
@@ -52,8 +52,8 @@ int main() {
             DoublePendulumFormula{DoublePendulumParams{}, DeterminantForm::Expanded}),
     };
     
-#line 1392 "lit/lohner.nw"
-std::printf("%-24s %10s %10s %6s %10s %10s %10s %10s  %s\n", "TMoAWA (order 20, QR)", "break-down",
+#line 1430 "lit/lohner.nw"
+std::printf("%-24s %10s %10s %6s %10s %10s %10s %10s  %s\n", "Lohner (order 20)", "break-down",
             "CPU[0,.4]", "steps", "w(0.1)", "w(0.2)", "w(0.3)", "w(0.4)", "status");
 std::printf("%-24s %10.3f %10s %6s %10s %10s %10s %10s\n", "paper (SMARTMOBILE)", 0.420, "5 s", "-", "-",
             "-", "-", "-");
@@ -70,5 +70,5 @@ for (const Row& r : rows) {
     }
     tex << " \\\\\n";
 }
-#line 1353 "lit/lohner.nw"
+#line 1391 "lit/lohner.nw"
 }

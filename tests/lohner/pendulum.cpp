@@ -1,5 +1,5 @@
 // Tangled from lit/lohner.nw by notangle; do not edit: edit lit/lohner.nw and run make tangle.
-#line 1177 "lit/lohner.nw"
+#line 1215 "lit/lohner.nw"
 #include <catch2/catch.hpp>
 #include <random>
 #include "verimob/lohner.hpp"
@@ -16,7 +16,7 @@ IVector paper_initial_value() {
     x0 << 3.0 * pi / 4.0 * Interval("[0.99, 1.01]"), -11.0 * pi / 20.0, 0.43_iv, 0.67_iv;
     return x0;
 }
-#line 1217 "lit/lohner.nw"
+#line 1255 "lit/lohner.nw"
 void check_against_references(const IvpResult& r) {
     const IVector x0 = paper_initial_value();
     std::vector<double> starts{x0(0).lower(), x0(0).upper(), mid(x0(0))};
@@ -47,7 +47,7 @@ void check_against_references(const IvpResult& r) {
         CHECK(checked > 100);
     }
 }
-#line 1194 "lit/lohner.nw"
+#line 1232 "lit/lohner.nw"
 }  // namespace
 
 TEST_CASE("double pendulum (formula): 200-bit solutions lie in every enclosure", "[lohner][pendulum]") {

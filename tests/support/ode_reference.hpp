@@ -1,5 +1,5 @@
 // Tangled from lit/lohner.nw by notangle; do not edit: edit lit/lohner.nw and run make tangle.
-#line 936 "lit/lohner.nw"
+#line 974 "lit/lohner.nw"
 // tests/support/ode_reference.hpp — 200-bit reference solutions for the ODE solver tests.
 #pragma once
 #include <functional>
@@ -8,7 +8,7 @@
 
 namespace verimob::test {
 using BigVec = std::vector<Big>;
-#line 951 "lit/lohner.nw"
+#line 989 "lit/lohner.nw"
 using BigRhs = std::function<BigVec(const BigVec&)>;
 inline BigVec axpy(const BigVec& x, const Big& a, const BigVec& k) {
     BigVec y(x);
@@ -36,7 +36,7 @@ struct BigTrajectory {
         return cmp(rest, 0.0) == 0 ? grid[j] : rk4_step(f, grid[j], rest);
     }
 };
-#line 981 "lit/lohner.nw"
+#line 1019 "lit/lohner.nw"
 inline BigVec double_pendulum_big(const BigVec& x) {      // m1 = m2 = l1 = l2 = 1, g = 9.81
     const Big g("9.81"), one(1.0), two(2.0);
     const Big s1 = sin(x[0]), s2 = sin(x[1]), c2 = cos(x[1]), s12 = sin(x[0] + x[1]);
@@ -46,7 +46,7 @@ inline BigVec double_pendulum_big(const BigVec& x) {      // m1 = m2 = l1 = l2 =
     const Big det = M11 * M22 - M12 * M12;
     return {x[2], x[3], (M22 * Q1 - M12 * Q2) / det, (M11 * Q2 - M12 * Q1) / det};
 }
-#line 997 "lit/lohner.nw"
+#line 1035 "lit/lohner.nw"
 inline BigVec lorenz_taylor_big(BigVec x, double t_end, int steps, int order = 40) {
     const Big sigma(10.0), rho(28.0), beta = Big(8.0) / Big(3.0), h = Big(t_end) / Big(double(steps));
     for (int s = 0; s < steps; ++s) {
@@ -68,5 +68,5 @@ inline BigVec lorenz_taylor_big(BigVec x, double t_end, int steps, int order = 4
     }
     return x;
 }
-#line 947 "lit/lohner.nw"
+#line 985 "lit/lohner.nw"
 }  // namespace verimob::test

@@ -1,5 +1,5 @@
 // Tangled from lit/taylormodel.nw by notangle; do not edit: edit lit/taylormodel.nw and run make tangle.
-#line 2581 "lit/taylormodel.nw"
+#line 2532 "lit/taylormodel.nw"
 #include <catch2/catch.hpp>
 #include <random>
 #include "verimob/tm_ivp.hpp"
@@ -11,7 +11,7 @@ using verimob::test::Big;
 using Catch::Matchers::Contains;
 
 namespace {
-#line 2499 "lit/taylormodel.nw"
+#line 2450 "lit/taylormodel.nw"
 IVector paper_initial_value() {
     IVector x0(4);
     const Interval pi = pi_interval();
@@ -55,10 +55,10 @@ void check_against_references(const IvpResult& r) {
     INFO("psi1 at t = " << r.steps.back().t1 << ": enclosure " << r.steps.back().enclosure(0) << ", sampled hull width " << hi - lo);
     CHECK(width(r.steps.back().enclosure(0)) < 1.1 * (hi - lo));
 }
-#line 2593 "lit/taylormodel.nw"
+#line 2544 "lit/taylormodel.nw"
 }  // namespace
 
-#line 2425 "lit/taylormodel.nw"
+#line 2376 "lit/taylormodel.nw"
 TEST_CASE("linear ODE: the Taylor model of the flow is the exact flow's expansion", "[taylormodel][ivp]") {
     const double a = -0.5, b = 1.0;
     auto f = [=](const auto& x, const auto&) { auto d = x; d(0) = a * x(0) + b * x(1); d(1) = -b * x(0) + a * x(1); return d; };
@@ -82,7 +82,7 @@ TEST_CASE("linear ODE: the Taylor model of the flow is the exact flow's expansio
         }
     }
 }
-#line 2465 "lit/taylormodel.nw"
+#line 2416 "lit/taylormodel.nw"
 TEST_CASE("Taylor-model solver: oscillator and blow-up", "[taylormodel][ivp]") {
     auto osc = [](const auto& x, const auto&) { auto d = x; d(0) = x(1); d(1) = -x(0); return d; };
     IVector x0(2); x0 << Interval(1.0), Interval(0.0);
@@ -104,7 +104,7 @@ TEST_CASE("Taylor-model solver: oscillator and blow-up", "[taylormodel][ivp]") {
     for (const IvpStep& s : b.steps)
         REQUIRE(verimob::test::inside(Big(1.0) / (Big(1.0) - Big(s.t1)), s.enclosure(0).lower(), s.enclosure(0).upper()));
 }
-#line 2545 "lit/taylormodel.nw"
+#line 2496 "lit/taylormodel.nw"
 TEST_CASE("double pendulum (formula), Taylor models: 200-bit solutions lie in every enclosure", "[taylormodel][ivp][pendulum]") {
     const IvpResult r = TaylorModelIntegrator(DoublePendulumFormula{}).integrate(paper_initial_value(), 0.0, 0.6);
     INFO(to_string(r.status) << " " << r.message);
@@ -119,7 +119,7 @@ TEST_CASE("double pendulum (transmission elements), Taylor models: 200-bit solut
     REQUIRE(r.completed());
     check_against_references(r);
 }
-#line 2562 "lit/taylormodel.nw"
+#line 2513 "lit/taylormodel.nw"
 TEST_CASE("Taylor-model solver: bad input is refused, failures become a status", "[taylormodel][ivp][errors]") {
     auto f = [](const auto& x, const auto&) { return decltype(x.eval())(-x); };
     IVector x0(1); x0 << Interval(1.0);

@@ -1,5 +1,5 @@
 // Tangled from lit/lohner.nw by notangle; do not edit: edit lit/lohner.nw and run make tangle.
-#line 815 "lit/lohner.nw"
+#line 853 "lit/lohner.nw"
 // verimob/lohner.hpp — verified IVP solver: interval Taylor series, Lohner's QR method.
 #pragma once
 #include <algorithm>
@@ -22,13 +22,13 @@
 #include "verimob/linalg.hpp"
 
 namespace verimob {
-#line 807 "lit/lohner.nw"
+#line 845 "lit/lohner.nw"
 inline double thread_cpu_seconds() {
     timespec ts{};
     clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
     return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
-#line 580 "lit/lohner.nw"
+#line 586 "lit/lohner.nw"
 inline IVector inflate(const IVector& x, double rel, double abs_) {
     IVector y(x.size());
     for (Eigen::Index i = 0; i < x.size(); ++i) {
@@ -140,12 +140,13 @@ struct LohnerOptions {
     double h_max = 0.25;
     double max_width = HUGE_VAL;          // stop when an enclosure gets wider
     int apriori_tries = 4;                // inflations before the step is halved
+    double remainder_fraction = 1e-3;     // remainder width allowed, relative to the box width
     int stall_steps = 8;
     double stall_ratio = 1e-2;
     SetRepresentation set = SetRepresentation::Doubleton;
     std::vector<double> stop_at;          // times the steps must end on (exact output times)
 };
-#line 286 "lit/lohner.nw"
+#line 287 "lit/lohner.nw"
 inline void check_ivp_input(const LohnerOptions& o, const IVector& x0, double t0, double t_end) {
     auto fail = [](const std::string& what) {
         throw std::invalid_argument("verimob::LohnerIntegrator: " + what);
@@ -160,7 +161,7 @@ inline void check_ivp_input(const LohnerOptions& o, const IVector& x0, double t0
     for (Eigen::Index i = 0; i < x0.size(); ++i)
         if (!is_bounded(x0(i))) fail("initial component " + std::to_string(i) + " is unbounded");
 }
-#line 315 "lit/lohner.nw"
+#line 316 "lit/lohner.nw"
 struct IvpStep {
     double t0, t1;
     IVector enclosure;   // contains x(t1) for every initial value in the set
@@ -181,7 +182,7 @@ struct IvpResult {
     IVector at(double t) const;
     void write_csv(const std::string& path) const;
 };
-#line 338 "lit/lohner.nw"
+#line 339 "lit/lohner.nw"
 inline IVector IvpResult::at(double t) const {
     if (t == t0) return initial;
     for (const IvpStep& s : steps) {
@@ -211,7 +212,7 @@ inline void IvpResult::write_csv(const std::string& path) const {
         out << '\n';
     }
 }
-#line 376 "lit/lohner.nw"
+#line 377 "lit/lohner.nw"
 template <class Fn>
 class LohnerIntegrator {
 public:
@@ -221,7 +222,7 @@ public:
                         std::vector<std::string> names = {}) const;
 private:
     
-#line 394 "lit/lohner.nw"
+#line 395 "lit/lohner.nw"
 struct State {
     double t;
     Eigen::VectorXd m;   // the point \hat x_k
@@ -231,20 +232,20 @@ struct State {
     IVector r;           // the box r_k
     IVector box;         // the box enclosure of x(t_k)
 };
-#line 385 "lit/lohner.nw"
+#line 386 "lit/lohner.nw"
     
-#line 488 "lit/lohner.nw"
+#line 489 "lit/lohner.nw"
 std::optional<IvpStep> step(State& s, double& h, double t_end, double h_cap, IvpResult& res) const;
 double predict_step(const std::vector<IVector>& point_coeff) const;
 std::optional<IVector> apriori(const std::vector<IVector>& box_coeff, double t, double t1,
                                std::string& why) const;
-#line 386 "lit/lohner.nw"
+#line 387 "lit/lohner.nw"
     Fn f_;
     LohnerOptions o_;
 };
 
 template <class Fn> using TMoAWAIntegrator = LohnerIntegrator<Fn>;
-#line 406 "lit/lohner.nw"
+#line 407 "lit/lohner.nw"
 template <class Fn>
 IvpResult LohnerIntegrator<Fn>::integrate(const IVector& x0, double t0, double t_end,
                                           std::vector<std::string> names) const {
@@ -252,7 +253,7 @@ IvpResult LohnerIntegrator<Fn>::integrate(const IVector& x0, double t0, double t
     const auto cpu_start = thread_cpu_seconds();
     IvpResult res;
     
-#line 434 "lit/lohner.nw"
+#line 435 "lit/lohner.nw"
 if (names.empty())
     for (Eigen::Index i = 0; i < x0.size(); ++i) names.push_back("x" + std::to_string(i));
 if (static_cast<Eigen::Index>(names.size()) != x0.size())
@@ -261,20 +262,20 @@ if (static_cast<Eigen::Index>(names.size()) != x0.size())
 res.names = std::move(names);
 res.t0 = t0;
 res.initial = x0;
-#line 413 "lit/lohner.nw"
+#line 414 "lit/lohner.nw"
     
-#line 426 "lit/lohner.nw"
+#line 427 "lit/lohner.nw"
 const Eigen::Index n = x0.size();
 State s{t0, mid(x0), Eigen::MatrixXd::Zero(n, n), x0 - mid(x0).template cast<Interval>(),
         Eigen::MatrixXd::Identity(n, n), IVector::Zero(n), x0};
 if (o_.set == SetRepresentation::Doubleton) s.C = Eigen::MatrixXd::Identity(n, n);
 else std::swap(s.r0, s.r);                       // fold the initial box into r
-#line 414 "lit/lohner.nw"
+#line 415 "lit/lohner.nw"
     double h = o_.h_max;
     std::vector<double> accepted;
     while (s.t < t_end) {
         
-#line 450 "lit/lohner.nw"
+#line 451 "lit/lohner.nw"
 std::optional<IvpStep> step;
 try {
     step = this->step(s, h, t_end, accepted.empty() ? o_.h_max : 2.0 * accepted.back(), res);
@@ -285,7 +286,7 @@ try {
 if (!step) break;
 accepted.push_back(step->t1 - step->t0);
 res.steps.push_back(*step);
-#line 464 "lit/lohner.nw"
+#line 465 "lit/lohner.nw"
 if (max_width(step->enclosure) > o_.max_width) {
     res.status = IvpStatus::WidthLimit;
     res.message = "width " + std::to_string(max_width(step->enclosure)) + " at t = " +
@@ -305,13 +306,13 @@ if (static_cast<int>(accepted.size()) > o_.stall_steps) {
         break;
     }
 }
-#line 418 "lit/lohner.nw"
+#line 419 "lit/lohner.nw"
     }
     res.t_reached = s.t;
     res.cpu_seconds = thread_cpu_seconds() - cpu_start;
     return res;
 }
-#line 501 "lit/lohner.nw"
+#line 502 "lit/lohner.nw"
 template <class Fn>
 std::optional<IvpStep> LohnerIntegrator<Fn>::step(State& s, double& h, double t_end, double h_cap,
                                                   IvpResult& res) const {
@@ -324,8 +325,11 @@ std::optional<IvpStep> LohnerIntegrator<Fn>::step(State& s, double& h, double t_
     std::optional<IVector> y;
     std::string why;
     double t1 = t_end;
-    
-#line 525 "lit/lohner.nw"
+    IVector fp, z;
+    Interval hI;
+    for (;;) {
+        
+#line 531 "lit/lohner.nw"
 for (;;) {
     t1 = (t_end - s.t <= h) ? t_end : s.t + h;
     y = apriori(bj.coeff, s.t, t1, why);
@@ -338,14 +342,21 @@ for (;;) {
         return std::nullopt;
     }
 }
-#line 514 "lit/lohner.nw"
-    const Interval hI = Interval(t1) - Interval(s.t);
+#line 518 "lit/lohner.nw"
+        hI = Interval(t1) - Interval(s.t);
+        
+#line 652 "lit/lohner.nw"
+fp = taylor_coefficients(f_, *y, Interval(s.t, t1), p)[static_cast<std::size_t>(p)];
+z = pow(hI, p) * fp;
+const double target = std::max(o_.tolerance, o_.remainder_fraction * max_width(s.box));
+const double wz = max_width(z);
+if (wz <= target || h <= 2.0 * o_.h_min) break;
+h *= std::max(0.1, 0.9 * std::pow(target / wz, 1.0 / p));
+#line 520 "lit/lohner.nw"
+    }
     
-#line 631 "lit/lohner.nw"
+#line 661 "lit/lohner.nw"
 State next = s;
-const Interval T(s.t, t1);
-const IVector fp = taylor_coefficients(f_, *y, T, p)[static_cast<std::size_t>(p)];
-const IVector z = pow(hI, p) * fp;
 IVector u = pc[static_cast<std::size_t>(p - 1)];
 IMatrix S = bj.jac[static_cast<std::size_t>(p - 1)];
 for (int i = p - 2; i >= 0; --i) {
@@ -366,10 +377,10 @@ next.C = C_new;
 next.A = basis.A;
 next.box = intersect_or_first(direct, m_new.template cast<Interval>() + next.C.template cast<Interval>() * s.r0 +
                                           next.A.template cast<Interval>() * next.r);
-#line 516 "lit/lohner.nw"
+#line 522 "lit/lohner.nw"
     IvpStep out{s.t, t1, next.box, *y, {}};
     
-#line 666 "lit/lohner.nw"
+#line 693 "lit/lohner.nw"
 out.inside = [pc, jac = bj.jac, fp, old = s, y = *y, p](double t) {
     const Interval tau = Interval(t) - Interval(old.t);
     IVector uu = pc[static_cast<std::size_t>(p - 1)];
@@ -383,12 +394,12 @@ out.inside = [pc, jac = bj.jac, fp, old = s, y = *y, p](double t) {
                       (SS * old.A.template cast<Interval>()) * old.r;
     return intersect_or_first(x, y);
 };
-#line 518 "lit/lohner.nw"
+#line 524 "lit/lohner.nw"
     s = next;
     s.t = t1;
     return out;
 }
-#line 551 "lit/lohner.nw"
+#line 557 "lit/lohner.nw"
 template <class Fn>
 std::optional<IVector> LohnerIntegrator<Fn>::apriori(const std::vector<IVector>& c, double t,
                                                      double t1, std::string& why) const {
@@ -412,7 +423,7 @@ std::optional<IVector> LohnerIntegrator<Fn>::apriori(const std::vector<IVector>&
     }
     return std::nullopt;
 }
-#line 611 "lit/lohner.nw"
+#line 617 "lit/lohner.nw"
 template <class Fn>
 double LohnerIntegrator<Fn>::predict_step(const std::vector<IVector>& c) const {
     double h = HUGE_VAL;
@@ -424,7 +435,7 @@ double LohnerIntegrator<Fn>::predict_step(const std::vector<IVector>& c) const {
     }
     return std::max(0.9 * h, o_.h_min);
 }
-#line 701 "lit/lohner.nw"
+#line 728 "lit/lohner.nw"
 struct SplitResult {
     std::vector<IVector> initial_pieces;
     std::vector<IvpResult> pieces;
@@ -438,18 +449,14 @@ struct SplitResult {
         return h;
     }
 };
-#line 717 "lit/lohner.nw"
-template <class Fn>
-SplitResult integrate_split(const Fn& f, const IVector& x0, double t0, double t_end,
-                            LohnerOptions options, int max_pieces, int initial_pieces = 1,
-                            std::vector<std::string> names = {}) {
+#line 749 "lit/lohner.nw"
+template <class Run>
+SplitResult split_and_integrate(const Run& run, const IVector& x0, double t_end, int max_pieces,
+                                int initial_pieces = 1) {
     const auto wall_start = std::chrono::steady_clock::now();
     SplitResult out;
-    auto run = [&](const IVector& piece) {
-        return LohnerIntegrator<Fn>(f, options).integrate(piece, t0, t_end, names);
-    };
     
-#line 744 "lit/lohner.nw"
+#line 782 "lit/lohner.nw"
 Eigen::Index wide = 0;
 for (Eigen::Index i = 1; i < x0.size(); ++i)
     if (width(x0(i)) > width(x0(wide))) wide = i;
@@ -467,20 +474,20 @@ out.pieces.resize(out.initial_pieces.size());
     for (std::size_t j = 0; j < out.pieces.size(); j += 2) out.pieces[j] = run(out.initial_pieces[j]);
     second.join();
 }
-#line 727 "lit/lohner.nw"
+#line 755 "lit/lohner.nw"
     for (;;) {
         
-#line 767 "lit/lohner.nw"
+#line 805 "lit/lohner.nw"
 std::size_t worst = 0;
 double first_end = HUGE_VAL;
 for (std::size_t i = 0; i < out.pieces.size(); ++i) {
     const double te = out.pieces[i].completed() ? t_end : out.pieces[i].t_reached;
     if (te < first_end) { first_end = te; worst = i; }
 }
-#line 729 "lit/lohner.nw"
+#line 757 "lit/lohner.nw"
         if (first_end >= t_end || static_cast<int>(out.pieces.size()) >= max_pieces) break;
         
-#line 776 "lit/lohner.nw"
+#line 814 "lit/lohner.nw"
 const IVector box = out.initial_pieces[worst];
 Eigen::Index k = 0;
 for (Eigen::Index i = 1; i < box.size(); ++i)
@@ -495,10 +502,10 @@ out.initial_pieces[worst] = left;
 out.pieces[worst] = std::move(left_result);
 out.initial_pieces.push_back(right);
 out.pieces.push_back(std::move(right_result));
-#line 731 "lit/lohner.nw"
+#line 759 "lit/lohner.nw"
     }
     
-#line 793 "lit/lohner.nw"
+#line 831 "lit/lohner.nw"
 out.t_reached = t_end;
 for (const IvpResult& r : out.pieces)
     if (!r.completed() && r.t_reached <= out.t_reached) {
@@ -506,9 +513,19 @@ for (const IvpResult& r : out.pieces)
         out.status = r.status;
         out.message = r.message;
     }
-#line 733 "lit/lohner.nw"
+#line 761 "lit/lohner.nw"
     out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     return out;
 }
-#line 854 "lit/lohner.nw"
+
+template <class Fn>
+SplitResult integrate_split(const Fn& f, const IVector& x0, double t0, double t_end,
+                            LohnerOptions options, int max_pieces, int initial_pieces = 1,
+                            std::vector<std::string> names = {}) {
+    auto run = [&](const IVector& piece) {      // a fresh integrator, with its own copy of f
+        return LohnerIntegrator<Fn>(f, options).integrate(piece, t0, t_end, names);
+    };
+    return split_and_integrate(run, x0, t_end, max_pieces, initial_pieces);
+}
+#line 892 "lit/lohner.nw"
 }  // namespace verimob

@@ -1,5 +1,5 @@
 // Tangled from lit/taylormodel.nw by notangle; do not edit: edit lit/taylormodel.nw and run make tangle.
-#line 2381 "lit/taylormodel.nw"
+#line 2332 "lit/taylormodel.nw"
 // verimob/tm_ivp.hpp — verified IVP solver with Taylor models (COSY VI / RiOT type).
 #pragma once
 #include <algorithm>
@@ -279,59 +279,15 @@ if (static_cast<int>(accepted.size()) > o_.stall_steps) {
     res.cpu_seconds = thread_cpu_seconds() - cpu_start;
     return res;
 }
-#line 2317 "lit/taylormodel.nw"
+#line 2316 "lit/taylormodel.nw"
 template <class Fn>
 SplitResult integrate_split_tm(const Fn& f, const IVector& x0, double t0, double t_end,
                                TaylorModelIvpOptions options, int max_pieces,
                                std::vector<std::string> names = {}) {
-    const auto wall_start = std::chrono::steady_clock::now();
-    SplitResult out;
-    auto run = [&](const IVector& piece) {
+    auto run = [&](const IVector& piece) {      // a fresh integrator per piece and thread
         return TaylorModelIntegrator<Fn>(f, options).integrate(piece, t0, t_end, names);
     };
-    out.initial_pieces.push_back(x0);
-    out.pieces.push_back(run(x0));
-    for (;;) {
-        
-#line 2345 "lit/taylormodel.nw"
-std::size_t worst = 0;
-double first_end = HUGE_VAL;
-for (std::size_t i = 0; i < out.pieces.size(); ++i) {
-    const double te = out.pieces[i].completed() ? t_end : out.pieces[i].t_reached;
-    if (te < first_end) { first_end = te; worst = i; }
+    return split_and_integrate(run, x0, t_end, max_pieces);
 }
-#line 2330 "lit/taylormodel.nw"
-        if (first_end >= t_end || static_cast<int>(out.pieces.size()) >= max_pieces) break;
-        
-#line 2354 "lit/taylormodel.nw"
-const IVector box = out.initial_pieces[worst];
-Eigen::Index k = 0;
-for (Eigen::Index i = 1; i < box.size(); ++i)
-    if (width(box(i)) > width(box(k))) k = i;
-IVector left = box, right = box;
-std::tie(left(k), right(k)) = bisect(box(k));
-IvpResult right_result;
-std::thread other([&] { right_result = run(right); });
-IvpResult left_result = run(left);
-other.join();
-out.initial_pieces[worst] = left;
-out.pieces[worst] = std::move(left_result);
-out.initial_pieces.push_back(right);
-out.pieces.push_back(std::move(right_result));
-#line 2332 "lit/taylormodel.nw"
-    }
-    
-#line 2371 "lit/taylormodel.nw"
-out.t_reached = t_end;
-for (const IvpResult& r : out.pieces)
-    if (!r.completed() && r.t_reached <= out.t_reached) {
-        out.t_reached = r.t_reached;
-        out.status = r.status;
-        out.message = r.message;
-    }
-#line 2334 "lit/taylormodel.nw"
-    out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    return out;
-}
-#line 2409 "lit/taylormodel.nw"
+#line 2360 "lit/taylormodel.nw"
 }  // namespace verimob
