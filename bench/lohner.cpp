@@ -1,5 +1,5 @@
 // Tangled from lit/lohner.nw by notangle; do not edit: edit lit/lohner.nw and run make tangle.
-#line 1504 "lit/lohner.nw"
+#line 1498 "lit/lohner.nw"
 // make bench: the Lohner solver on the paper's double pendulum, against the peers' figures.
 #include <cstdio>
 #include "verimob/lohner.hpp"
@@ -7,10 +7,7 @@
 using namespace verimob;
 
 static IVector initial_box() {
-    const Interval pi = pi_interval();
-    IVector x0(4);
-    x0 << 3.0 * pi / 4.0 * Interval("[0.99, 1.01]"), -11.0 * pi / 20.0, 0.43_iv, 0.67_iv;
-    return x0;
+    return paper_initial_box();             // models/double_pendulum.hpp
 }
 
 template <class Fn> static void row(const char* label, const Fn& f, int pieces) {

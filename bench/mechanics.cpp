@@ -1,5 +1,5 @@
 // Tangled from lit/mechanics.nw by notangle; do not edit: edit lit/mechanics.nw and run make tangle.
-#line 2596 "lit/mechanics.nw"
+#line 2607 "lit/mechanics.nw"
 // bench/mechanics.cpp — cost and overestimation of the double pendulum through transmission elements.
 #include <chrono>
 #include <cstdio>
@@ -9,7 +9,7 @@
 using namespace verimob;
 
 namespace {
-#line 2622 "lit/mechanics.nw"
+#line 2633 "lit/mechanics.nw"
 struct ExplicitFormula {
     DoublePendulumParams p{};
     template <class U> VectorX<U> operator()(const VectorX<U>& x, const U& /*t*/) const {
@@ -23,7 +23,7 @@ struct ExplicitFormula {
     }
 };
 template <class U> VectorX<U> explicit_rhs(const VectorX<U>& x) { return ExplicitFormula{}(x, U(0.0)); }
-#line 2638 "lit/mechanics.nw"
+#line 2649 "lit/mechanics.nw"
 template <class Fn> double nanoseconds_per_call(Fn fn, int repeats) {
     fn();                                                // warm-up (builds cached models)
     const auto start = std::chrono::steady_clock::now();
@@ -32,7 +32,7 @@ template <class Fn> double nanoseconds_per_call(Fn fn, int repeats) {
     return std::chrono::duration<double, std::nano>(stop - start).count() / repeats;
 }
 volatile double sink = 0.0;
-#line 2607 "lit/mechanics.nw"
+#line 2618 "lit/mechanics.nw"
 }  // namespace
 
 int main() {
@@ -40,7 +40,7 @@ int main() {
     Eigen::VectorXd x(4);
     x << 3.0 * M_PI / 4.0, -11.0 * M_PI / 20.0, 0.43, 0.67;
     
-#line 2649 "lit/mechanics.nw"
+#line 2660 "lit/mechanics.nw"
 const IVector xi = x.cast<Interval>();
 const double t_el_d = nanoseconds_per_call([&] { sink = family(x, 0.0)(2); }, 200000);
 const double t_ex_d = nanoseconds_per_call([&] { sink = explicit_rhs<double>(x)(2); }, 200000);
@@ -50,9 +50,9 @@ const double t_ex_i = nanoseconds_per_call([&] { sink = explicit_rhs<Interval>(x
 std::printf("one evaluation of f(x), double pendulum     elements     formula   ratio\n");
 std::printf("  double                                 %9.0f ns %9.0f ns %7.1f\n", t_el_d, t_ex_d, t_el_d / t_ex_d);
 std::printf("  Interval                               %9.0f ns %9.0f ns %7.1f\n", t_el_i, t_ex_i, t_el_i / t_ex_i);
-#line 2614 "lit/mechanics.nw"
+#line 2625 "lit/mechanics.nw"
     
-#line 2668 "lit/mechanics.nw"
+#line 2679 "lit/mechanics.nw"
 const ExplicitFormula formula;
 const double t_el_t = nanoseconds_per_call([&] { sink = taylor_coefficients(family, xi, Interval(0.0), 20)[20](0).lower(); }, 200);
 const double t_ex_t = nanoseconds_per_call([&] { sink = taylor_coefficients(formula, xi, Interval(0.0), 20)[20](0).lower(); }, 200);
@@ -64,9 +64,9 @@ std::printf("  T<Interval>, order 20, record + expand %9.0f ns %9.0f ns %7.1f\n"
 std::printf("  T<Interval>, order 20, re-expand       %9.0f ns %9.0f ns %7.1f\n", t_el_r, t_ex_r, t_el_r / t_ex_r);
 std::printf("  tape nodes recorded                    %9d    %9d    %7.1f\n", e_el.tape_size(), e_ex.tape_size(),
             double(e_el.tape_size()) / e_ex.tape_size());
-#line 2615 "lit/mechanics.nw"
+#line 2626 "lit/mechanics.nw"
     
-#line 2682 "lit/mechanics.nw"
+#line 2693 "lit/mechanics.nw"
 IVector box(4);
 for (int i = 0; i < 4; ++i) box(i) = Interval(x(i) - 1e-3, x(i) + 1e-3);
 const IVector f_el = family(box, Interval(0.0)), f_ex = explicit_rhs<Interval>(box);
@@ -87,9 +87,9 @@ for (int k = 0; k < 2; ++k) {
 for (int k = 0; k < 2; ++k)
     std::printf("  psi%ddd, elements, mean-value form      %9.3e   (%.2f of sampled)\n", k + 1, width(f_mv(2 + k)),
                 width(f_mv(2 + k)) / (hi[k] - lo[k]));
-#line 2616 "lit/mechanics.nw"
+#line 2627 "lit/mechanics.nw"
     
-#line 2710 "lit/mechanics.nw"
+#line 2721 "lit/mechanics.nw"
 DoublePendulumParams uncertain;
 uncertain.m1 = Interval("[0.99, 1.01]");
 const ModelFamily<DoublePendulum, DoublePendulumParams> family_m(uncertain);
@@ -107,9 +107,9 @@ for (int k = 0; k < 2; ++k) {
     std::printf("  psi%ddd                                 %9.3e   %9.3e %9.3e  (%.2f, %.2f)\n", k + 1, w_el, w_ex, w_s,
                 w_el / w_s, w_ex / w_s);
 }
-#line 2617 "lit/mechanics.nw"
+#line 2628 "lit/mechanics.nw"
     
-#line 2737 "lit/mechanics.nw"
+#line 2748 "lit/mechanics.nw"
 double radius = 1e-3, last_ok = 0.0;
 for (; radius < 4.0; radius *= 2.0) {
     IVector b(4);
@@ -118,5 +118,5 @@ for (; radius < 4.0; radius *= 2.0) {
 }
 std::printf("largest box radius (doubling from 1e-3) with a positive interval pivot D2: %.3g (fails at %.3g)\n",
             last_ok, radius);
-#line 2618 "lit/mechanics.nw"
+#line 2629 "lit/mechanics.nw"
 }

@@ -1,5 +1,5 @@
 // Tangled from lit/lohner.nw by notangle; do not edit: edit lit/lohner.nw and run make tangle.
-#line 1369 "lit/lohner.nw"
+#line 1366 "lit/lohner.nw"
 // The paper's Sec. 2.4: the double pendulum with an uncertain initial angle, Lohner's method.
 #include <cstdio>
 #include <fstream>
@@ -9,15 +9,12 @@
 using namespace verimob;
 
 namespace {
-#line 1395 "lit/lohner.nw"
+#line 1392 "lit/lohner.nw"
 IVector paper_initial_value() {
-    const Interval pi = pi_interval();
-    IVector x0(4);
-    x0 << 3.0 * pi / 4.0 * Interval("[0.99, 1.01]"), -11.0 * pi / 20.0, 0.43_iv, 0.67_iv;
-    return x0;
+    return paper_initial_box();             // models/double_pendulum.hpp
 }
 const std::vector<std::string> names{"psi1", "psi2", "psi1d", "psi2d"};
-#line 1405 "lit/lohner.nw"
+#line 1399 "lit/lohner.nw"
 struct Row {
     std::string model;
     double breakdown, cpu_04;
@@ -40,7 +37,7 @@ template <class Fn> Row run(const std::string& label, const std::string& csv, co
     }
     return row;
 }
-#line 1380 "lit/lohner.nw"
+#line 1377 "lit/lohner.nw"
 }  // namespace
 
 int main() {
@@ -52,7 +49,7 @@ int main() {
             DoublePendulumFormula{DoublePendulumParams{}, DeterminantForm::Expanded}),
     };
     
-#line 1430 "lit/lohner.nw"
+#line 1424 "lit/lohner.nw"
 std::printf("%-24s %10s %10s %6s %10s %10s %10s %10s  %s\n", "Lohner (order 20)", "break-down",
             "CPU[0,.4]", "steps", "w(0.1)", "w(0.2)", "w(0.3)", "w(0.4)", "status");
 std::printf("%-24s %10.3f %10s %6s %10s %10s %10s %10s\n", "paper (SMARTMOBILE)", 0.420, "5 s", "-", "-",
@@ -70,5 +67,5 @@ for (const Row& r : rows) {
     }
     tex << " \\\\\n";
 }
-#line 1391 "lit/lohner.nw"
+#line 1388 "lit/lohner.nw"
 }

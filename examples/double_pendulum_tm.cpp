@@ -1,5 +1,5 @@
 // Tangled from lit/taylormodel.nw by notangle; do not edit: edit lit/taylormodel.nw and run make tangle.
-#line 2564 "lit/taylormodel.nw"
+#line 2561 "lit/taylormodel.nw"
 // The paper's Sec. 2.4 with the Taylor-model solver (TMoRiOTIntegrator).
 #include <cstdio>
 #include <fstream>
@@ -9,15 +9,12 @@
 using namespace verimob;
 
 namespace {
-#line 2590 "lit/taylormodel.nw"
+#line 2587 "lit/taylormodel.nw"
 IVector paper_initial_value() {
-    const Interval pi = pi_interval();
-    IVector x0(4);
-    x0 << 3.0 * pi / 4.0 * Interval("[0.99, 1.01]"), -11.0 * pi / 20.0, 0.43_iv, 0.67_iv;
-    return x0;
+    return paper_initial_box();             // models/double_pendulum.hpp
 }
 const std::vector<std::string> names{"psi1", "psi2", "psi1d", "psi2d"};
-#line 2605 "lit/taylormodel.nw"
+#line 2599 "lit/taylormodel.nw"
 struct Row {
     std::string model;
     double breakdown, cpu_04;
@@ -42,7 +39,7 @@ template <class Fn> Row run(const std::string& label, const std::string& csv, co
     }
     return row;
 }
-#line 2575 "lit/taylormodel.nw"
+#line 2572 "lit/taylormodel.nw"
 }  // namespace
 
 int main() {
@@ -54,7 +51,7 @@ int main() {
         run("formula, 2 pieces", "tm_formula_split.csv", DoublePendulumFormula{}, 2),
     };
     
-#line 2632 "lit/taylormodel.nw"
+#line 2626 "lit/taylormodel.nw"
 std::printf("%-24s %10s %10s %6s %10s %10s %10s %10s  %s\n", "TMoRiOT (ours, order 12)", "break-down",
             "CPU[0,.4]", "steps", "w(0.1)", "w(0.2)", "w(0.3)", "w(0.4)", "status");
 std::ofstream tex("table.tex");
@@ -67,5 +64,5 @@ for (const Row& r : rows) {
                   r.width[3]);
     tex << line;
 }
-#line 2586 "lit/taylormodel.nw"
+#line 2583 "lit/taylormodel.nw"
 }

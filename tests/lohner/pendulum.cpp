@@ -11,12 +11,9 @@ using verimob::test::Big;
 
 namespace {
 IVector paper_initial_value() {
-    IVector x0(4);
-    const Interval pi = pi_interval();
-    x0 << 3.0 * pi / 4.0 * Interval("[0.99, 1.01]"), -11.0 * pi / 20.0, 0.43_iv, 0.67_iv;
-    return x0;
+    return paper_initial_box();             // models/double_pendulum.hpp
 }
-#line 1255 "lit/lohner.nw"
+#line 1252 "lit/lohner.nw"
 void check_against_references(const IvpResult& r) {
     const IVector x0 = paper_initial_value();
     std::vector<double> starts{x0(0).lower(), x0(0).upper(), mid(x0(0))};
@@ -47,7 +44,7 @@ void check_against_references(const IvpResult& r) {
         CHECK(checked > 100);
     }
 }
-#line 1232 "lit/lohner.nw"
+#line 1229 "lit/lohner.nw"
 }  // namespace
 
 TEST_CASE("double pendulum (formula): 200-bit solutions lie in every enclosure", "[lohner][pendulum]") {

@@ -1,5 +1,5 @@
 // Tangled from lit/mechanics.nw by notangle; do not edit: edit lit/mechanics.nw and run make tangle.
-#line 2419 "lit/mechanics.nw"
+#line 2430 "lit/mechanics.nw"
 #include <catch2/catch.hpp>
 #include <random>
 #include "verimob/ad.hpp"
@@ -9,7 +9,7 @@ using namespace verimob;
 
 namespace {
 using Family = ModelFamily<DoublePendulum, DoublePendulumParams>;
-#line 2487 "lit/mechanics.nw"
+#line 2498 "lit/mechanics.nw"
 struct Formula {
     template <class U> VectorX<U> operator()(const VectorX<U>& x, const U&) const {
         const U one(1.0), g = param_cast<U>(Interval("9.81"));
@@ -29,10 +29,10 @@ Eigen::VectorXd rk4(const Family& f, Eigen::VectorXd x, double t_end, int steps)
     }
     return x;
 }
-#line 2429 "lit/mechanics.nw"
+#line 2440 "lit/mechanics.nw"
 }  // namespace
 
-#line 2438 "lit/mechanics.nw"
+#line 2449 "lit/mechanics.nw"
 TEST_CASE("param_cast gives each arithmetic its view of a parameter", "[mechanics][ad]") {
     const Interval m("[0.99, 1.01]");
     CHECK(param_cast<double>(m) == mid(m));
@@ -44,7 +44,7 @@ TEST_CASE("param_cast gives each arithmetic its view of a parameter", "[mechanic
     CHECK(param_cast<T<F<Interval>>>(m)[0].x() == m);
     CHECK(param_cast<F<double>>(m).size() == 0);              // a constant: no directions
 }
-#line 2452 "lit/mechanics.nw"
+#line 2463 "lit/mechanics.nw"
 TEST_CASE("F<double> Jacobians of f agree with difference quotients; F<Interval> contains them", "[mechanics][ad]") {
     const Family family;
     auto f = [&](const auto& v) { using U = typename std::decay_t<decltype(v)>::Scalar; return family(v, U(0.0)); };
@@ -67,7 +67,7 @@ TEST_CASE("F<double> Jacobians of f agree with difference quotients; F<Interval>
             for (int j = 0; j < 4; ++j) CHECK(contains(IJ(i, j), J(i, j)));
     }
 }
-#line 2509 "lit/mechanics.nw"
+#line 2520 "lit/mechanics.nw"
 TEST_CASE("Taylor coefficients through the elements: T<double>, T<Interval>, T<F<Interval>>", "[mechanics][ad][taylor]") {
     const Family family;
     Eigen::VectorXd x(4); x << 2.356, -1.728, 0.43, 0.67;
@@ -97,7 +97,7 @@ TEST_CASE("Taylor coefficients through the elements: T<double>, T<Interval>, T<F
     for (int i = 0; i < 4; ++i)
         for (int j = 0; j < 4; ++j) CHECK(contains(tj.jac[1](i, j), J(i, j)));
 }
-#line 2549 "lit/mechanics.nw"
+#line 2560 "lit/mechanics.nw"
 TEST_CASE("the mean-value enclosure contains the truth and is nearly tight", "[mechanics][ad][interval]") {
     using verimob::test::Big;
     const Family family;

@@ -1,5 +1,5 @@
 // Tangled from lit/mechanics.nw by notangle; do not edit: edit lit/mechanics.nw and run make tangle.
-#line 1869 "lit/mechanics.nw"
+#line 1880 "lit/mechanics.nw"
 #include <catch2/catch.hpp>
 #include <random>
 #include "verimob/models/double_pendulum.hpp"
@@ -8,7 +8,7 @@ using namespace verimob;
 using verimob::test::Big;
 
 namespace {
-#line 1886 "lit/mechanics.nw"
+#line 1897 "lit/mechanics.nw"
 bool close(double x, const Big& ref, double tol) {
     const double r = ref.to_double();
     return std::fabs(x - r) <= tol * std::max(1.0, std::fabs(r));
@@ -17,10 +17,10 @@ verimob::test::PendulumClosedForm<Big> big_closed_form(const Eigen::VectorXd& x,
     return verimob::test::pendulum_closed_form<Big>(Big(x(0)), Big(x(1)), Big(x(2)), Big(x(3)), Big(mid(p.m1)),
                                                    Big(mid(p.m2)), Big(mid(p.l1)), Big(mid(p.l2)), Big("9.81"));
 }
-#line 1878 "lit/mechanics.nw"
+#line 1889 "lit/mechanics.nw"
 }  // namespace
 
-#line 1897 "lit/mechanics.nw"
+#line 1908 "lit/mechanics.nw"
 TEST_CASE("double pendulum: M and Q agree with the Lagrange closed form", "[mechanics][pendulum]") {
     std::mt19937_64 rng(2026);
     std::uniform_real_distribution<double> angle(-3.2, 3.2), rate(-4.0, 4.0), par(0.3, 2.5);
@@ -45,7 +45,7 @@ TEST_CASE("double pendulum: M and Q agree with the Lagrange closed form", "[mech
     const Eigen::MatrixXd M0 = DoublePendulum<double>().system.mass_matrix(q0);
     CHECK(M0(0, 0) == 5.0); CHECK(M0(0, 1) == 2.0); CHECK(M0(1, 1) == 1.0);
 }
-#line 1937 "lit/mechanics.nw"
+#line 1948 "lit/mechanics.nw"
 TEST_CASE("double pendulum: interval evaluation over boxes contains point evaluations", "[mechanics][pendulum][interval]") {
     std::mt19937_64 rng(77);
     std::uniform_real_distribution<double> angle(-3.0, 3.0), rate(-3.0, 3.0), unit(0.0, 1.0);
@@ -74,7 +74,7 @@ TEST_CASE("double pendulum: interval evaluation over boxes contains point evalua
         }
     }
 }
-#line 1970 "lit/mechanics.nw"
+#line 1981 "lit/mechanics.nw"
 TEST_CASE("model family: dimension, names, caching per arithmetic, independent copies", "[mechanics][family]") {
     ModelFamily<DoublePendulum, DoublePendulumParams> family;
     CHECK(family.dim() == 4);

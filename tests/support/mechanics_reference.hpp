@@ -1,5 +1,5 @@
 // Tangled from lit/mechanics.nw by notangle; do not edit: edit lit/mechanics.nw and run make tangle.
-#line 1717 "lit/mechanics.nw"
+#line 1728 "lit/mechanics.nw"
 // tests/support/mechanics_reference.hpp — closed forms and 200-bit Lagrange references (lit/mechanics.nw).
 #pragma once
 #include <array>
@@ -8,7 +8,7 @@
 #include "big.hpp"
 
 namespace verimob::test {
-#line 1732 "lit/mechanics.nw"
+#line 1743 "lit/mechanics.nw"
 // M q'' = Q for the double pendulum (m1, m2, l1, l2, g), psi2 relative to rod 1.
 template <class S> struct PendulumClosedForm {
     S M11, M12, M22, Q1, Q2;
@@ -27,7 +27,7 @@ PendulumClosedForm<S> pendulum_closed_form(const S& p1, const S& p2, const S& w1
     r.Q2 = -h * w1 * w1 - m2 * g * l2 * s12;
     return r;
 }
-#line 1753 "lit/mechanics.nw"
+#line 1764 "lit/mechanics.nw"
 using BVec = std::array<Big, 3>;
 using BMat = std::array<BVec, 3>;          // row-major
 inline BMat bmul(const BMat& A, const BMat& B) {
@@ -58,7 +58,7 @@ inline BMat brot(const BVec& u, const Big& q) {     // Rodrigues, u a unit vecto
     R[0][1] = R[0][1] - s * u[2]; R[1][0] = R[1][0] + s * u[2];
     return R;
 }
-#line 1786 "lit/mechanics.nw"
+#line 1797 "lit/mechanics.nw"
 struct RefBody { Big m; BMat I; std::function<BVec(const std::vector<Big>&)> p; std::function<BMat(const std::vector<Big>&)> R; };
 struct LagrangeModel {
     std::vector<RefBody> bodies;
@@ -70,7 +70,7 @@ struct LagrangeResult { std::vector<std::vector<Big>> M; std::vector<Big> Q; };
 
 inline std::vector<Big> shifted(std::vector<Big> q, std::size_t i, const Big& h) { q[i] = q[i] + h; return q; }
 
-#line 1802 "lit/mechanics.nw"
+#line 1813 "lit/mechanics.nw"
 inline std::vector<std::vector<Big>> reference_mass_matrix(const LagrangeModel& m, const std::vector<Big>& q) {
     const std::size_t n = q.size();
     const Big h("1e-25"), two_h = Big(2.0) * h;
@@ -98,7 +98,7 @@ inline std::vector<std::vector<Big>> reference_mass_matrix(const LagrangeModel& 
     }
     return M;
 }
-#line 1832 "lit/mechanics.nw"
+#line 1843 "lit/mechanics.nw"
 inline Big reference_potential(const LagrangeModel& m, const std::vector<Big>& q) {
     Big V(0.0);
     for (const RefBody& b : m.bodies) V = V + b.m * m.g * b.p(q)[2];
@@ -126,5 +126,5 @@ inline LagrangeResult reference_equations(const LagrangeModel& m, const std::vec
     }
     return r;
 }
-#line 1728 "lit/mechanics.nw"
+#line 1739 "lit/mechanics.nw"
 }  // namespace verimob::test

@@ -1,5 +1,5 @@
 // Tangled from lit/taylormodel.nw by notangle; do not edit: edit lit/taylormodel.nw and run make tangle.
-#line 2532 "lit/taylormodel.nw"
+#line 2529 "lit/taylormodel.nw"
 #include <catch2/catch.hpp>
 #include <random>
 #include "verimob/tm_ivp.hpp"
@@ -13,10 +13,7 @@ using Catch::Matchers::Contains;
 namespace {
 #line 2450 "lit/taylormodel.nw"
 IVector paper_initial_value() {
-    IVector x0(4);
-    const Interval pi = pi_interval();
-    x0 << 3.0 * pi / 4.0 * Interval("[0.99, 1.01]"), -11.0 * pi / 20.0, 0.43_iv, 0.67_iv;
-    return x0;
+    return paper_initial_box();             // models/double_pendulum.hpp
 }
 
 void check_against_references(const IvpResult& r) {
@@ -55,7 +52,7 @@ void check_against_references(const IvpResult& r) {
     INFO("psi1 at t = " << r.steps.back().t1 << ": enclosure " << r.steps.back().enclosure(0) << ", sampled hull width " << hi - lo);
     CHECK(width(r.steps.back().enclosure(0)) < 1.1 * (hi - lo));
 }
-#line 2544 "lit/taylormodel.nw"
+#line 2541 "lit/taylormodel.nw"
 }  // namespace
 
 #line 2376 "lit/taylormodel.nw"
@@ -104,7 +101,7 @@ TEST_CASE("Taylor-model solver: oscillator and blow-up", "[taylormodel][ivp]") {
     for (const IvpStep& s : b.steps)
         REQUIRE(verimob::test::inside(Big(1.0) / (Big(1.0) - Big(s.t1)), s.enclosure(0).lower(), s.enclosure(0).upper()));
 }
-#line 2496 "lit/taylormodel.nw"
+#line 2493 "lit/taylormodel.nw"
 TEST_CASE("double pendulum (formula), Taylor models: 200-bit solutions lie in every enclosure", "[taylormodel][ivp][pendulum]") {
     const IvpResult r = TaylorModelIntegrator(DoublePendulumFormula{}).integrate(paper_initial_value(), 0.0, 0.6);
     INFO(to_string(r.status) << " " << r.message);
@@ -119,7 +116,7 @@ TEST_CASE("double pendulum (transmission elements), Taylor models: 200-bit solut
     REQUIRE(r.completed());
     check_against_references(r);
 }
-#line 2513 "lit/taylormodel.nw"
+#line 2510 "lit/taylormodel.nw"
 TEST_CASE("Taylor-model solver: bad input is refused, failures become a status", "[taylormodel][ivp][errors]") {
     auto f = [](const auto& x, const auto&) { return decltype(x.eval())(-x); };
     IVector x0(1); x0 << Interval(1.0);

@@ -8,6 +8,17 @@ namespace verimob {
 struct DoublePendulumParams {
     Interval m1{1.0}, m2{1.0}, l1{1.0}, l2{1.0}, g{"9.81"};
 };
+// The paper's Sec. 2.4 initial state (psi1, psi2, psi1', psi2'), entered rigorously:
+// psi1 = 3 pi/4 * [0.99, 1.01], psi2 = -11 pi/20, psi1' = 0.43, psi2' = 0.67.
+inline IVector paper_initial_box() {
+    const Interval pi = pi_interval();
+    IVector x0(4);
+    x0(0) = 3.0 * pi / 4.0 * Interval("[0.99, 1.01]");
+    x0(1) = -11.0 * pi / 20.0;
+    x0(2) = Interval("0.43");
+    x0(3) = Interval("0.67");
+    return x0;
+}
 
 template <class t> struct DoublePendulum {
     explicit DoublePendulum(const DoublePendulumParams& p = {}) : system(build(p)) {}
@@ -16,7 +27,7 @@ template <class t> struct DoublePendulum {
     static TMoMechanicalSystem<t> build(const DoublePendulumParams& p) {
         const t L1 = param_cast<t>(p.l1), L2 = param_cast<t>(p.l2), g = param_cast<t>(p.g);
         
-#line 1578 "lit/mechanics.nw"
+#line 1589 "lit/mechanics.nw"
 TMoFrame<t> K0, K1, K2, K3, K4;
 TMoAngularVariable<t> psi1, psi2;
 // transmission elements
@@ -32,7 +43,7 @@ Pend << R1<<rod1<<Tip1<<R2<<rod2<<Tip2;
 // dynamics
 TMoVariableList<t> q; q << psi1<<psi2;
 TMoMechanicalSystem<t> S(q,Pend,K0,zAxis,g);
-#line 1569 "lit/mechanics.nw"
+#line 1580 "lit/mechanics.nw"
         psi1.named("psi1"); psi2.named("psi2");
         K0.named("K0"); K1.named("K1"); K2.named("K2"); K3.named("K3"); K4.named("K4");
         return S;
