@@ -1,5 +1,5 @@
 // Tangled from lit/taylormodel.nw by notangle; do not edit: edit lit/taylormodel.nw and run make tangle.
-#line 2561 "lit/taylormodel.nw"
+#line 2531 "lit/taylormodel.nw"
 // The paper's Sec. 2.4 with the Taylor-model solver (TMoRiOTIntegrator).
 #include <cstdio>
 #include <fstream>
@@ -9,12 +9,12 @@
 using namespace verimob;
 
 namespace {
-#line 2587 "lit/taylormodel.nw"
+#line 2557 "lit/taylormodel.nw"
 IVector paper_initial_value() {
     return paper_initial_box();             // models/double_pendulum.hpp
 }
 const std::vector<std::string> names{"psi1", "psi2", "psi1d", "psi2d"};
-#line 2599 "lit/taylormodel.nw"
+#line 2569 "lit/taylormodel.nw"
 struct Row {
     std::string model;
     double breakdown, cpu_04;
@@ -39,7 +39,7 @@ template <class Fn> Row run(const std::string& label, const std::string& csv, co
     }
     return row;
 }
-#line 2572 "lit/taylormodel.nw"
+#line 2542 "lit/taylormodel.nw"
 }  // namespace
 
 int main() {
@@ -51,7 +51,7 @@ int main() {
         run("formula, 2 pieces", "tm_formula_split.csv", DoublePendulumFormula{}, 2),
     };
     
-#line 2626 "lit/taylormodel.nw"
+#line 2596 "lit/taylormodel.nw"
 std::printf("%-24s %10s %10s %6s %10s %10s %10s %10s  %s\n", "TMoRiOT (ours, order 12)", "break-down",
             "CPU[0,.4]", "steps", "w(0.1)", "w(0.2)", "w(0.3)", "w(0.4)", "status");
 std::ofstream tex("table.tex");
@@ -64,5 +64,5 @@ for (const Row& r : rows) {
                   r.width[3]);
     tex << line;
 }
-#line 2583 "lit/taylormodel.nw"
+#line 2553 "lit/taylormodel.nw"
 }

@@ -2,13 +2,17 @@
 #line 974 "lit/lohner.nw"
 // tests/support/ode_reference.hpp — 200-bit reference solutions for the ODE solver tests.
 #pragma once
+#include <catch2/catch.hpp>
+#include <algorithm>
 #include <functional>
+#include <random>
 #include <vector>
 #include "big.hpp"
+#include "verimob/lohner.hpp"
 
 namespace verimob::test {
 using BigVec = std::vector<Big>;
-#line 989 "lit/lohner.nw"
+#line 994 "lit/lohner.nw"
 using BigRhs = std::function<BigVec(const BigVec&)>;
 inline BigVec axpy(const BigVec& x, const Big& a, const BigVec& k) {
     BigVec y(x);
@@ -36,7 +40,7 @@ struct BigTrajectory {
         return cmp(rest, 0.0) == 0 ? grid[j] : rk4_step(f, grid[j], rest);
     }
 };
-#line 1019 "lit/lohner.nw"
+#line 1024 "lit/lohner.nw"
 inline BigVec double_pendulum_big(const BigVec& x) {      // m1 = m2 = l1 = l2 = 1, g = 9.81
     const Big g("9.81"), one(1.0), two(2.0);
     const Big s1 = sin(x[0]), s2 = sin(x[1]), c2 = cos(x[1]), s12 = sin(x[0] + x[1]);
@@ -46,7 +50,7 @@ inline BigVec double_pendulum_big(const BigVec& x) {      // m1 = m2 = l1 = l2 =
     const Big det = M11 * M22 - M12 * M12;
     return {x[2], x[3], (M22 * Q1 - M12 * Q2) / det, (M11 * Q2 - M12 * Q1) / det};
 }
-#line 1035 "lit/lohner.nw"
+#line 1040 "lit/lohner.nw"
 inline BigVec lorenz_taylor_big(BigVec x, double t_end, int steps, int order = 40) {
     const Big sigma(10.0), rho(28.0), beta = Big(8.0) / Big(3.0), h = Big(t_end) / Big(double(steps));
     for (int s = 0; s < steps; ++s) {
@@ -68,5 +72,42 @@ inline BigVec lorenz_taylor_big(BigVec x, double t_end, int steps, int order = 4
     }
     return x;
 }
-#line 985 "lit/lohner.nw"
+#line 1072 "lit/lohner.nw"
+inline double check_pendulum_run(const IvpResult& r, const IVector& x0, int dense_stride) {
+    std::vector<double> starts{x0(0).lower(), x0(0).upper(), mid(x0(0))};
+    std::mt19937_64 rng(2024);
+    std::uniform_real_distribution<double> u(x0(0).lower(), x0(0).upper());
+    for (int i = 0; i < 5; ++i) starts.push_back(u(rng));
+    const double h = std::ldexp(1.0, -12);
+    auto inside_box = [](const Big& v, const Interval& e) { return inside(v, e.lower(), e.upper()); };
+    double lo = HUGE_VAL, hi = -HUGE_VAL;
+    for (double psi1 : starts) {
+        const BigTrajectory ref(double_pendulum_big, {Big(psi1), Big(mid(x0(1))), Big(mid(x0(2))), Big(mid(x0(3)))},
+                                0.0, h, r.t_reached + h);
+        int checked = 0;
+        for (const IvpStep& s : r.steps) {
+            
+#line 1096 "lit/lohner.nw"
+const auto end = ref.at(s.t1);
+for (int c = 0; c < 4; ++c) {
+    INFO("psi1(0) = " << psi1 << ", t = " << s.t1 << ", component " << c << ": " << s.enclosure(c));
+    REQUIRE(inside_box(end[static_cast<std::size_t>(c)], s.enclosure(c)));
+}
+for (double t = std::ceil(s.t0 / h) * h; t <= s.t1; t += h, ++checked) {
+    const auto v = ref.at(t);
+    for (int c = 0; c < 4; ++c) REQUIRE(inside_box(v[static_cast<std::size_t>(c)], s.range(c)));
+    if (checked % dense_stride == 0 && t < s.t1 && s.inside) {
+        const IVector dense = s.inside(t);                 // the dense output inside the step
+        for (int c = 0; c < 4; ++c) REQUIRE(inside_box(v[static_cast<std::size_t>(c)], dense(c)));
+    }
+}
+#line 1086 "lit/lohner.nw"
+        }
+        const double last = ref.at(r.steps.back().t1)[0].to_double();
+        lo = std::min(lo, last); hi = std::max(hi, last);
+        CHECK(checked > 100);
+    }
+    return hi - lo;
+}
+#line 990 "lit/lohner.nw"
 }  // namespace verimob::test

@@ -1,5 +1,5 @@
 // Tangled from lit/taylormodel.nw by notangle; do not edit: edit lit/taylormodel.nw and run make tangle.
-#line 2529 "lit/taylormodel.nw"
+#line 2499 "lit/taylormodel.nw"
 #include <catch2/catch.hpp>
 #include <random>
 #include "verimob/tm_ivp.hpp"
@@ -16,43 +16,13 @@ IVector paper_initial_value() {
     return paper_initial_box();             // models/double_pendulum.hpp
 }
 
-void check_against_references(const IvpResult& r) {
-    const IVector x0 = paper_initial_value();
-    std::vector<double> starts{x0(0).lower(), x0(0).upper(), mid(x0(0))};
-    std::mt19937_64 rng(2024);
-    std::uniform_real_distribution<double> u(x0(0).lower(), x0(0).upper());
-    for (int i = 0; i < 5; ++i) starts.push_back(u(rng));
-    const double h = std::ldexp(1.0, -12);
-    double lo = HUGE_VAL, hi = -HUGE_VAL;
-    for (double psi1 : starts) {
-        const verimob::test::BigTrajectory ref(verimob::test::double_pendulum_big,
-            {Big(psi1), Big(mid(x0(1))), Big(mid(x0(2))), Big(mid(x0(3)))}, 0.0, h, r.t_reached + h);
-        int checked = 0;
-        for (const IvpStep& s : r.steps) {
-            const auto end = ref.at(s.t1);
-            for (int c = 0; c < 4; ++c) {
-                INFO("psi1(0) = " << psi1 << ", t = " << s.t1 << ", component " << c << ": " << s.enclosure(c));
-                REQUIRE(verimob::test::inside(end[static_cast<std::size_t>(c)], s.enclosure(c).lower(), s.enclosure(c).upper()));
-            }
-            for (double t = std::ceil(s.t0 / h) * h; t <= s.t1; t += h, ++checked) {
-                const auto v = ref.at(t);
-                for (int c = 0; c < 4; ++c)
-                    REQUIRE(verimob::test::inside(v[static_cast<std::size_t>(c)], s.range(c).lower(), s.range(c).upper()));
-                if (checked % 16 == 0 && t < s.t1) {
-                    const IVector in = s.inside(t);
-                    for (int c = 0; c < 4; ++c)
-                        REQUIRE(verimob::test::inside(v[static_cast<std::size_t>(c)], in(c).lower(), in(c).upper()));
-                }
-            }
-        }
-        const double last = ref.at(r.steps.back().t1)[0].to_double();
-        lo = std::min(lo, last); hi = std::max(hi, last);
-        CHECK(checked > 100);
-    }
-    INFO("psi1 at t = " << r.steps.back().t1 << ": enclosure " << r.steps.back().enclosure(0) << ", sampled hull width " << hi - lo);
-    CHECK(width(r.steps.back().enclosure(0)) < 1.1 * (hi - lo));
+void check_against_references(const IvpResult& r) {      // the Lohner chapter's check, plus tightness
+    const double spread = verimob::test::check_pendulum_run(r, paper_initial_value(), 16);
+    INFO("psi1 at t = " << r.steps.back().t1 << ": enclosure " << r.steps.back().enclosure(0)
+                        << ", sampled hull width " << spread);
+    CHECK(width(r.steps.back().enclosure(0)) < 1.1 * spread);
 }
-#line 2541 "lit/taylormodel.nw"
+#line 2511 "lit/taylormodel.nw"
 }  // namespace
 
 #line 2376 "lit/taylormodel.nw"
@@ -101,7 +71,7 @@ TEST_CASE("Taylor-model solver: oscillator and blow-up", "[taylormodel][ivp]") {
     for (const IvpStep& s : b.steps)
         REQUIRE(verimob::test::inside(Big(1.0) / (Big(1.0) - Big(s.t1)), s.enclosure(0).lower(), s.enclosure(0).upper()));
 }
-#line 2493 "lit/taylormodel.nw"
+#line 2463 "lit/taylormodel.nw"
 TEST_CASE("double pendulum (formula), Taylor models: 200-bit solutions lie in every enclosure", "[taylormodel][ivp][pendulum]") {
     const IvpResult r = TaylorModelIntegrator(DoublePendulumFormula{}).integrate(paper_initial_value(), 0.0, 0.6);
     INFO(to_string(r.status) << " " << r.message);
@@ -116,7 +86,7 @@ TEST_CASE("double pendulum (transmission elements), Taylor models: 200-bit solut
     REQUIRE(r.completed());
     check_against_references(r);
 }
-#line 2510 "lit/taylormodel.nw"
+#line 2480 "lit/taylormodel.nw"
 TEST_CASE("Taylor-model solver: bad input is refused, failures become a status", "[taylormodel][ivp][errors]") {
     auto f = [](const auto& x, const auto&) { return decltype(x.eval())(-x); };
     IVector x0(1); x0 << Interval(1.0);
