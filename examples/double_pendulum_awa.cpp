@@ -1,5 +1,5 @@
 // Tangled from lit/lohner.nw by notangle; do not edit: edit lit/lohner.nw and run make tangle.
-#line 1392 "lit/lohner.nw"
+#line 1574 "lit/lohner.nw"
 // The paper's Sec. 2.4: the double pendulum with an uncertain initial angle, Lohner's method.
 #include <cstdio>
 #include <fstream>
@@ -9,12 +9,12 @@
 using namespace verimob;
 
 namespace {
-#line 1418 "lit/lohner.nw"
+#line 1605 "lit/lohner.nw"
 IVector paper_initial_value() {
     return paper_initial_box();             // models/double_pendulum.hpp
 }
 const std::vector<std::string> names{"psi1", "psi2", "psi1d", "psi2d"};
-#line 1425 "lit/lohner.nw"
+#line 1612 "lit/lohner.nw"
 struct Row {
     std::string model;
     double breakdown, cpu_04;
@@ -23,8 +23,8 @@ struct Row {
     double width[4];
 };
 
-template <class Fn> Row run(const std::string& label, const std::string& csv, const Fn& f) {
-    LohnerOptions options;                      // order 20, doubleton (QR for the errors)
+template <class Fn>
+Row run(const std::string& label, const std::string& csv, const Fn& f, LohnerOptions options = {}) {
     options.stop_at = {0.1, 0.2, 0.3, 0.4};     // step ends on the times of the width columns
     const LohnerIntegrator<Fn> solver(f, options);
     const IvpResult full = solver.integrate(paper_initial_value(), 0.0, 2.0, names);
@@ -37,19 +37,24 @@ template <class Fn> Row run(const std::string& label, const std::string& csv, co
     }
     return row;
 }
-#line 1403 "lit/lohner.nw"
+#line 1585 "lit/lohner.nw"
 }  // namespace
 
 int main() {
     const ModelFamily<DoublePendulum, DoublePendulumParams> elements;
+    LohnerOptions whole, classic;                 // the Jacobian over the whole box; and QR errors
+    whole.jacobian_pieces = classic.jacobian_pieces = 1;
+    classic.doubleton_errors = SetRepresentation::QR;
     const Row rows[] = {
         run("transmission elements", "awa_elements.csv", elements),
         run("formula, factored det", "awa_formula.csv", DoublePendulumFormula{}),
         run("formula, expanded det", "awa_formula_expanded.csv",
             DoublePendulumFormula{DoublePendulumParams{}, DeterminantForm::Expanded}),
+        run("elements, one Jacobian box", "awa_elements_whole.csv", elements, whole),
+        run("elements, QR errors, one box", "awa_elements_classic.csv", elements, classic),
     };
     
-#line 1450 "lit/lohner.nw"
+#line 1637 "lit/lohner.nw"
 std::printf("%-24s %10s %10s %6s %10s %10s %10s %10s  %s\n", "Lohner (order 20)", "break-down",
             "CPU[0,.4]", "steps", "w(0.1)", "w(0.2)", "w(0.3)", "w(0.4)", "status");
 std::printf("%-24s %10.3f %10s %6s %10s %10s %10s %10s\n", "paper (SMARTMOBILE)", 0.420, "5 s", "-", "-",
@@ -67,5 +72,5 @@ for (const Row& r : rows) {
     }
     tex << " \\\\\n";
 }
-#line 1414 "lit/lohner.nw"
+#line 1601 "lit/lohner.nw"
 }

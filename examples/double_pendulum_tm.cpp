@@ -1,5 +1,5 @@
 // Tangled from lit/taylormodel.nw by notangle; do not edit: edit lit/taylormodel.nw and run make tangle.
-#line 2531 "lit/taylormodel.nw"
+#line 2905 "lit/taylormodel.nw"
 // The paper's Sec. 2.4 with the Taylor-model solver (TMoRiOTIntegrator).
 #include <cstdio>
 #include <fstream>
@@ -9,12 +9,12 @@
 using namespace verimob;
 
 namespace {
-#line 2557 "lit/taylormodel.nw"
+#line 2937 "lit/taylormodel.nw"
 IVector paper_initial_value() {
     return paper_initial_box();             // models/double_pendulum.hpp
 }
 const std::vector<std::string> names{"psi1", "psi2", "psi1d", "psi2d"};
-#line 2569 "lit/taylormodel.nw"
+#line 2949 "lit/taylormodel.nw"
 struct Row {
     std::string model;
     double breakdown, cpu_04;
@@ -23,8 +23,8 @@ struct Row {
     double width[4];
 };
 
-template <class Fn> Row run(const std::string& label, const std::string& csv, const Fn& f, int pieces) {
-    const TaylorModelIvpOptions o;
+template <class Fn>
+Row run(const std::string& label, const std::string& csv, const Fn& f, int pieces, const TaylorModelIvpOptions& o) {
     const SplitResult full = integrate_split_tm(f, paper_initial_value(), 0.0, 2.0, o, pieces, names);
     const SplitResult part = integrate_split_tm(f, paper_initial_value(), 0.0, 0.4, o, pieces, names);
     full.pieces.front().write_csv(csv);
@@ -39,24 +39,30 @@ template <class Fn> Row run(const std::string& label, const std::string& csv, co
     }
     return row;
 }
-#line 2542 "lit/taylormodel.nw"
+#line 2916 "lit/taylormodel.nw"
 }  // namespace
 
 int main() {
     const ModelFamily<DoublePendulum, DoublePendulumParams> elements;
+    const DoublePendulumFormula formula;
+    TaylorModelIvpOptions qr, plain;                 // qr: the default
+    plain.remainder = RemainderControl::Interval;
     const Row rows[] = {
-        run("transmission elements", "tm_elements.csv", elements, 1),
-        run("formula, factored det", "tm_formula.csv", DoublePendulumFormula{}, 1),
-        run("elements, 2 pieces", "tm_elements_split.csv", elements, 2),
-        run("formula, 2 pieces", "tm_formula_split.csv", DoublePendulumFormula{}, 2),
+        run("elements, QR remainder", "tm_elements.csv", elements, 1, qr),
+        run("formula, QR remainder", "tm_formula.csv", formula, 1, qr),
+        run("elements, QR, 2 pieces", "tm_elements_split.csv", elements, 2, qr),
+        run("formula, QR, 2 pieces", "tm_formula_split.csv", formula, 2, qr),
+        run("elements, interval rem.", "tm_elements_interval.csv", elements, 1, plain),
+        run("formula, interval rem.", "tm_formula_interval.csv", formula, 1, plain),
+        run("elements, interval, 2 pieces", "tm_elements_interval_split.csv", elements, 2, plain),
     };
     
-#line 2596 "lit/taylormodel.nw"
-std::printf("%-24s %10s %10s %6s %10s %10s %10s %10s  %s\n", "TMoRiOT (ours, order 12)", "break-down",
+#line 2976 "lit/taylormodel.nw"
+std::printf("%-30s %10s %10s %6s %10s %10s %10s %10s  %s\n", "TMoRiOT (ours, order 12)", "break-down",
             "CPU[0,.4]", "steps", "w(0.1)", "w(0.2)", "w(0.3)", "w(0.4)", "status");
 std::ofstream tex("table.tex");
 for (const Row& r : rows) {
-    std::printf("%-24s %10.3f %9.4fs %6zu %10.3e %10.3e %10.3e %10.3e  %s\n", r.model.c_str(), r.breakdown,
+    std::printf("%-30s %10.3f %9.4fs %6zu %10.3e %10.3e %10.3e %10.3e  %s\n", r.model.c_str(), r.breakdown,
                 r.cpu_04, r.steps, r.width[0], r.width[1], r.width[2], r.width[3], r.status.c_str());
     char line[512];
     std::snprintf(line, sizeof line, "Taylor models, %s & %.3f & %.3f & %zu & %.2e & %.2e & %.2e & %.2e \\\\\n",
@@ -64,5 +70,5 @@ for (const Row& r : rows) {
                   r.width[3]);
     tex << line;
 }
-#line 2553 "lit/taylormodel.nw"
+#line 2933 "lit/taylormodel.nw"
 }

@@ -1,5 +1,5 @@
 // Tangled from lit/taylormodel.nw by notangle; do not edit: edit lit/taylormodel.nw and run make tangle.
-#line 2687 "lit/taylormodel.nw"
+#line 3087 "lit/taylormodel.nw"
 // The analogue of the paper's Table 3: a length through transmission elements, intervals vs Taylor models.
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 using namespace verimob;
 
 namespace {
-#line 2710 "lit/taylormodel.nw"
+#line 3110 "lit/taylormodel.nw"
 template <class T> T tip_distance(const T& L1, const T& L2, const T& p1, const T& p2) {
     TMoFrame<T> K0, K1, K2, K3, K4;
     TMoAngularVariable<T> psi1, psi2;
@@ -30,7 +30,7 @@ template <class T> T tip_distance(const T& L1, const T& L2, const T& p1, const T
     const Vector3<T> r = K4.r();
     return sqrt(r(0) * r(0) + r(1) * r(1) + r(2) * r(2));
 }
-#line 2738 "lit/taylormodel.nw"
+#line 3138 "lit/taylormodel.nw"
 void row(const char* u_text, std::ofstream& tex) {
     const Interval u(u_text), band = Interval(1.0) + Interval(-u.upper(), u.upper());
     const Interval pi = pi_interval();
@@ -57,7 +57,7 @@ void row(const char* u_text, std::ofstream& tex) {
                   up1(naive.upper()), down1(ldb.lower()), up1(ldb.upper()));
     tex << line;
 }
-#line 2699 "lit/taylormodel.nw"
+#line 3099 "lit/taylormodel.nw"
 }  // namespace
 
 int main() {

@@ -1,5 +1,5 @@
 // Tangled from lit/taylormodel.nw by notangle; do not edit: edit lit/taylormodel.nw and run make tangle.
-#line 1854 "lit/taylormodel.nw"
+#line 1890 "lit/taylormodel.nw"
 #include <catch2/catch.hpp>
 #include <functional>
 #include <random>
@@ -10,7 +10,7 @@ using verimob::test::Big;
 using Catch::Matchers::Contains;
 
 namespace {
-#line 1448 "lit/taylormodel.nw"
+#line 1472 "lit/taylormodel.nw"
 Big big_polynomial(const TaylorModel& t, const std::vector<double>& x) {
     const TaylorSpace& s = t.space();
     Big sum(0.0);
@@ -28,7 +28,7 @@ bool encloses_at(const TaylorModel& t, const Big& f, const std::vector<double>& 
     const Big d = f - big_polynomial(t, x);
     return verimob::test::inside(d, t.remainder().lower(), t.remainder().upper());
 }
-#line 1476 "lit/taylormodel.nw"
+#line 1500 "lit/taylormodel.nw"
 struct Operand {
     TaylorModel tm;
     Big offset;                 // f = P + offset, offset in the remainder
@@ -56,7 +56,7 @@ std::vector<double> random_point(std::mt19937_64& rng, int vars) {
     if (u(rng) > 0.6) for (double& v : x) v = v > 0 ? 1.0 : -1.0;     // corners too
     return x;
 }
-#line 1512 "lit/taylormodel.nw"
+#line 1536 "lit/taylormodel.nw"
 template <class Check>
 int over_spaces(Check check, std::uint64_t seed) {
     std::mt19937_64 rng(seed);
@@ -68,10 +68,10 @@ int over_spaces(Check check, std::uint64_t seed) {
         }
     return points;
 }
-#line 1867 "lit/taylormodel.nw"
+#line 1903 "lit/taylormodel.nw"
 }  // namespace
 
-#line 1526 "lit/taylormodel.nw"
+#line 1550 "lit/taylormodel.nw"
 TEST_CASE("the four operations enclose their 200-bit values", "[taylormodel][arithmetic]") {
     const int points = over_spaces([](std::mt19937_64& rng, int order, int vars) {
         const Operand a = random_operand(rng, order, vars, 0.3, 1.0);
@@ -93,7 +93,7 @@ TEST_CASE("the four operations enclose their 200-bit values", "[taylormodel][ari
     }, 1);
     CHECK(points > 1500);
 }
-#line 1557 "lit/taylormodel.nw"
+#line 1581 "lit/taylormodel.nw"
 TEST_CASE("intrinsic functions and compositions enclose their 200-bit values", "[taylormodel][functions]") {
     using TF = std::function<TaylorModel(const TaylorModel&, const TaylorModel&)>;
     using BF = std::function<Big(const Big&, const Big&)>;
@@ -140,7 +140,7 @@ TEST_CASE("intrinsic functions and compositions enclose their 200-bit values", "
         CHECK(points > 1500);
     }
 }
-#line 1612 "lit/taylormodel.nw"
+#line 1636 "lit/taylormodel.nw"
 TEST_CASE("the remainder of sin shrinks like the Lagrange term", "[taylormodel][functions]") {
     for (int n = 1; n <= 12; ++n) {
         const TaylorModel x = TaylorModel::variable(n, 1, 0) / 4.0;
@@ -153,7 +153,7 @@ TEST_CASE("the remainder of sin shrinks like the Lagrange term", "[taylormodel][
         CHECK(std::fabs(s.coefficient({1}) - 0.25) < 1e-16);
     }
 }
-#line 1632 "lit/taylormodel.nw"
+#line 1656 "lit/taylormodel.nw"
 TEST_CASE("Taylor models keep the dependency that intervals lose", "[taylormodel][dependency]") {
     const TaylorModel x = TaylorModel::variable(6, 2, 0);
     CHECK(mag((x - x).range()) < 1e-15);
@@ -169,7 +169,7 @@ TEST_CASE("Taylor models keep the dependency that intervals lose", "[taylormodel
     CHECK(r.upper() >= 0.25);
     CHECK(width(xi * (1.0 - xi)) == 4.0);
 }
-#line 1652 "lit/taylormodel.nw"
+#line 1676 "lit/taylormodel.nw"
 TEST_CASE("evaluation, substitution, integration and composition enclose", "[taylormodel][operations]") {
     std::mt19937_64 rng(77);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -183,16 +183,24 @@ TEST_CASE("evaluation, substitution, integration and composition enclose", "[tay
                 INFO("order " << order << ", " << vars << " variables");
                 REQUIRE(verimob::test::inside(a.at(x), v.lower(), v.upper()));
                 
-#line 1675 "lit/taylormodel.nw"
+#line 1700 "lit/taylormodel.nw"
 {
     const double w = u(rng);
     const TaylorModel sub = substitute(a.tm, 0, Interval(w));
     auto xw = x; xw[0] = w;
     REQUIRE(encloses_at(sub, a.at(xw), x));
 }
-#line 1665 "lit/taylormodel.nw"
-                
 #line 1689 "lit/taylormodel.nw"
+                
+#line 1712 "lit/taylormodel.nw"
+for (int q = 1; q < order; ++q) {
+    const TaylorModel low = truncate(a.tm, q);
+    REQUIRE(low.order() == q);
+    REQUIRE(encloses_at(low, a.at(x), x));
+}
+#line 1690 "lit/taylormodel.nw"
+                
+#line 1725 "lit/taylormodel.nw"
 {
     const TaylorModel I = integrate(a.tm, 0);
     const Big h = (Big(x[0]) + Big(1.0)) / Big(2.0), c = (Big(x[0]) - Big(1.0)) / Big(2.0);
@@ -217,9 +225,9 @@ TEST_CASE("evaluation, substitution, integration and composition enclose", "[tay
     }
     REQUIRE(encloses_at(I, h * sum, x));
 }
-#line 1666 "lit/taylormodel.nw"
+#line 1691 "lit/taylormodel.nw"
                 
-#line 1723 "lit/taylormodel.nw"
+#line 1759 "lit/taylormodel.nw"
 if (order <= 6) {
     std::vector<Operand> g;
     std::vector<TaylorModel> gt;
@@ -239,10 +247,10 @@ if (order <= 6) {
     }
     REQUIRE(encloses_at(fg, fv + a.offset, y));
 }
-#line 1667 "lit/taylormodel.nw"
+#line 1692 "lit/taylormodel.nw"
             }
 }
-#line 1756 "lit/taylormodel.nw"
+#line 1792 "lit/taylormodel.nw"
 TEST_CASE("naive and LDB range bounds contain all values; the LDB is tighter", "[taylormodel][bounder]") {
     std::mt19937_64 rng(5);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -270,7 +278,7 @@ TEST_CASE("naive and LDB range bounds contain all values; the LDB is tighter", "
     INFO("total overestimation over the sampled range: naive " << naive_total << ", LDB " << ldb_total);
     CHECK(ldb_total < 0.5 * naive_total);
 }
-#line 1788 "lit/taylormodel.nw"
+#line 1824 "lit/taylormodel.nw"
 TEST_CASE("bad input gets a clear error", "[taylormodel][errors]") {
     const TaylorModel a = TaylorModel::variable(5, 2, 0), b = TaylorModel::variable(6, 2, 0);
     const TaylorModel c = TaylorModel::variable(5, 3, 0);

@@ -1,5 +1,5 @@
 // Tangled from lit/taylormodel.nw by notangle; do not edit: edit lit/taylormodel.nw and run make tangle.
-#line 2499 "lit/taylormodel.nw"
+#line 2871 "lit/taylormodel.nw"
 #include <catch2/catch.hpp>
 #include <random>
 #include "verimob/tm_ivp.hpp"
@@ -11,7 +11,7 @@ using verimob::test::Big;
 using Catch::Matchers::Contains;
 
 namespace {
-#line 2450 "lit/taylormodel.nw"
+#line 2811 "lit/taylormodel.nw"
 IVector paper_initial_value() {
     return paper_initial_box();             // models/double_pendulum.hpp
 }
@@ -22,10 +22,10 @@ void check_against_references(const IvpResult& r) {      // the Lohner chapter's
                         << ", sampled hull width " << spread);
     CHECK(width(r.steps.back().enclosure(0)) < 1.1 * spread);
 }
-#line 2511 "lit/taylormodel.nw"
+#line 2883 "lit/taylormodel.nw"
 }  // namespace
 
-#line 2376 "lit/taylormodel.nw"
+#line 2726 "lit/taylormodel.nw"
 TEST_CASE("linear ODE: the Taylor model of the flow is the exact flow's expansion", "[taylormodel][ivp]") {
     const double a = -0.5, b = 1.0;
     auto f = [=](const auto& x, const auto&) { auto d = x; d(0) = a * x(0) + b * x(1); d(1) = -b * x(0) + a * x(1); return d; };
@@ -49,17 +49,22 @@ TEST_CASE("linear ODE: the Taylor model of the flow is the exact flow's expansio
         }
     }
 }
-#line 2416 "lit/taylormodel.nw"
+#line 2769 "lit/taylormodel.nw"
 TEST_CASE("Taylor-model solver: oscillator and blow-up", "[taylormodel][ivp]") {
     auto osc = [](const auto& x, const auto&) { auto d = x; d(0) = x(1); d(1) = -x(0); return d; };
     IVector x0(2); x0 << Interval(1.0), Interval(0.0);
-    const IvpResult r = TaylorModelIntegrator(osc).integrate(x0, 0.0, 10.0);
-    REQUIRE(r.completed());
-    for (const IvpStep& s : r.steps) {
-        INFO("t = " << s.t1);
-        REQUIRE(verimob::test::inside(cos(Big(s.t1)), s.enclosure(0).lower(), s.enclosure(0).upper()));
-        REQUIRE(verimob::test::inside(-sin(Big(s.t1)), s.enclosure(1).lower(), s.enclosure(1).upper()));
-        CHECK(max_width(s.enclosure) < 1e-10 * std::exp(s.t1));
+    for (RemainderControl rc : {RemainderControl::Interval, RemainderControl::QR, RemainderControl::Parallelepiped}) {
+        TaylorModelIvpOptions o;
+        o.remainder = rc;
+        const IvpResult r = TaylorModelIntegrator(osc, o).integrate(x0, 0.0, 10.0);
+        REQUIRE(r.completed());
+        for (const IvpStep& s : r.steps) {
+            INFO("remainder control " << static_cast<int>(rc) << ", t = " << s.t1);
+            REQUIRE(verimob::test::inside(cos(Big(s.t1)), s.enclosure(0).lower(), s.enclosure(0).upper()));
+            REQUIRE(verimob::test::inside(-sin(Big(s.t1)), s.enclosure(1).lower(), s.enclosure(1).upper()));
+            if (rc == RemainderControl::Interval) CHECK(max_width(s.enclosure) < 1e-10 * std::exp(s.t1));
+            else CHECK(max_width(s.enclosure) < 1e-13 * (1.0 + s.t1));
+        }
     }
     auto quad = [](const auto& x, const auto&) { auto d = x; d(0) = sqr(x(0)); return d; };
     IVector y0(1); y0 << Interval(1.0);
@@ -71,9 +76,9 @@ TEST_CASE("Taylor-model solver: oscillator and blow-up", "[taylormodel][ivp]") {
     for (const IvpStep& s : b.steps)
         REQUIRE(verimob::test::inside(Big(1.0) / (Big(1.0) - Big(s.t1)), s.enclosure(0).lower(), s.enclosure(0).upper()));
 }
-#line 2463 "lit/taylormodel.nw"
+#line 2824 "lit/taylormodel.nw"
 TEST_CASE("double pendulum (formula), Taylor models: 200-bit solutions lie in every enclosure", "[taylormodel][ivp][pendulum]") {
-    const IvpResult r = TaylorModelIntegrator(DoublePendulumFormula{}).integrate(paper_initial_value(), 0.0, 0.6);
+    const IvpResult r = TaylorModelIntegrator(DoublePendulumFormula{}).integrate(paper_initial_value(), 0.0, 1.2);
     INFO(to_string(r.status) << " " << r.message);
     REQUIRE(r.completed());
     check_against_references(r);
@@ -81,12 +86,21 @@ TEST_CASE("double pendulum (formula), Taylor models: 200-bit solutions lie in ev
 
 TEST_CASE("double pendulum (transmission elements), Taylor models: 200-bit solutions lie in every enclosure", "[taylormodel][ivp][pendulum]") {
     const ModelFamily<DoublePendulum, DoublePendulumParams> model;
-    const IvpResult r = TaylorModelIntegrator(model).integrate(paper_initial_value(), 0.0, 0.4);
+    const IvpResult r = TaylorModelIntegrator(model).integrate(paper_initial_value(), 0.0, 0.9);
     INFO(to_string(r.status) << " " << r.message);
     REQUIRE(r.completed());
     check_against_references(r);
 }
-#line 2480 "lit/taylormodel.nw"
+
+TEST_CASE("double pendulum (formula), interval remainder: 200-bit solutions lie in every enclosure", "[taylormodel][ivp][pendulum]") {
+    TaylorModelIvpOptions o;
+    o.remainder = RemainderControl::Interval;
+    const IvpResult r = TaylorModelIntegrator(DoublePendulumFormula{}, o).integrate(paper_initial_value(), 0.0, 0.6);
+    INFO(to_string(r.status) << " " << r.message);
+    REQUIRE(r.completed());
+    check_against_references(r);
+}
+#line 2850 "lit/taylormodel.nw"
 TEST_CASE("Taylor-model solver: bad input is refused, failures become a status", "[taylormodel][ivp][errors]") {
     auto f = [](const auto& x, const auto&) { return decltype(x.eval())(-x); };
     IVector x0(1); x0 << Interval(1.0);
@@ -95,6 +109,8 @@ TEST_CASE("Taylor-model solver: bad input is refused, failures become a status",
     CHECK_THROWS_WITH(TaylorModelIntegrator(f, o).integrate(x0, 0.0, 1.0), Contains("order"));
     o = {}; o.h_min = -1.0;
     CHECK_THROWS_WITH(TaylorModelIntegrator(f, o).integrate(x0, 0.0, 1.0), Contains("h_min"));
+    o = {}; o.jacobian_order = 0;
+    CHECK_THROWS_WITH(TaylorModelIntegrator(f, o).integrate(x0, 0.0, 1.0), Contains("jacobian_order"));
     CHECK_THROWS_WITH(TaylorModelIntegrator(f).integrate(x0, 0.0, 1.0, {"a", "b"}), Contains("names"));
     auto g = [](const auto& x, const auto&) { auto d = x; d(0) = 1.0 / x(0); return d; };
     IVector z0(1); z0 << Interval(-1.0, 1.0);

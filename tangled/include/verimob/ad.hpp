@@ -1,5 +1,5 @@
 // Tangled from lit/ad.nw by notangle; do not edit: edit lit/ad.nw and run make tangle.
-#line 1449 "lit/ad.nw"
+#line 1465 "lit/ad.nw"
 // verimob/ad.hpp — algorithmic differentiation: gradient type F, Taylor type T,
 // and the entry points value_and_jacobian, taylor_coefficients, taylor_coefficient_jacobians.
 #pragma once
@@ -24,9 +24,13 @@ class AdError : public std::domain_error {
 public:
     using std::domain_error::domain_error;
 };
-#line 458 "lit/ad.nw"
+#line 469 "lit/ad.nw"
 template <class S> void add_product(S& acc, const S& a, const S& b) { acc += a * b; }
-#line 1470 "lit/ad.nw"
+template <class S> struct ProductScope {
+    void fma(S& acc, const S& a, const S& b) const { add_product(acc, a, b); }
+};
+template <> struct ProductScope<Interval> : UpwardScope {};
+#line 1486 "lit/ad.nw"
 namespace detail {
 #line 108 "lit/ad.nw"
 template <class S> bool certainly_nonzero(const S& x) {
@@ -91,7 +95,7 @@ private:
     std::array<S, inline_capacity> in_;
     std::unique_ptr<S[]> heap_;
 };
-#line 1474 "lit/ad.nw"
+#line 1490 "lit/ad.nw"
 }  // namespace detail
 #line 211 "lit/ad.nw"
 template <class S, int N = 0>
@@ -151,10 +155,15 @@ static F chain(const F& a, S value, Slope slope) {
     if (n == 0) return r;
     const S s = slope();
     r.d_.resize(n);
-    for (int i = 0; i < n; ++i) r.d_.data()[i] = s * a.d_.data()[i];
+    const ProductScope<S> scope;                 // s a_i = 0 + s a_i, in one rounding scope
+    for (int i = 0; i < n; ++i) {
+        S& ri = r.d_.data()[i];
+        ri = S(0.0);
+        scope.fma(ri, s, a.d_.data()[i]);
+    }
     return r;
 }
-#line 371 "lit/ad.nw"
+#line 376 "lit/ad.nw"
 void grow_to(int n, const char* op) {        // give a constant n zero partials
     if (size() == n) return;
     if (size() != 0) throw mismatch(op, size(), n);
@@ -170,7 +179,7 @@ F& accumulate(const F& b, double sign) {
         if (sign < 0) r[i] -= b.d_.data()[i]; else r[i] += b.d_.data()[i];
     return *this;
 }
-#line 420 "lit/ad.nw"
+#line 425 "lit/ad.nw"
 static S root_one_minus_sqr(const S& u, const char* fn) {     // sqrt((1-u)(1+u)) > 0
     const S w = sqrt((1.0 - u) * (1.0 + u));
     if (!detail::certainly_nonzero(w))
@@ -178,7 +187,7 @@ static S root_one_minus_sqr(const S& u, const char* fn) {     // sqrt((1-u)(1+u)
                       " is unbounded at an argument that may be -1 or 1");
     return w;
 }
-#line 300 "lit/ad.nw"
+#line 305 "lit/ad.nw"
 friend F operator+(const F& a, const F& b) {
     F r(a.v_ + b.v_);
     combine(r, a, b, "+", [](const S& x, const S& y) { return x + y; },
@@ -191,10 +200,9 @@ friend F operator-(const F& a, const F& b) {
             [](const S& x) { return x; }, [](const S& y) { return -y; });
     return r;
 }
-friend F operator*(const F& a, const F& b) {
-    F r(a.v_ * b.v_);
-    combine(r, a, b, "*", [&](const S& x, const S& y) { return b.v_ * x + a.v_ * y; },
-            [&](const S& x) { return b.v_ * x; }, [&](const S& y) { return a.v_ * y; });
+friend F operator*(const F& a, const F& b) {     // = 0 + a b, accumulated in one product scope
+    F r(S(0.0));
+    add_product(r, a, b);
     return r;
 }
 friend F operator/(const F& a, const F& b) {
@@ -204,7 +212,7 @@ friend F operator/(const F& a, const F& b) {
             [&](const S& x) { return x / b.v_; }, [&](const S& y) { return -(q * y) / b.v_; });
     return r;
 }
-#line 328 "lit/ad.nw"
+#line 332 "lit/ad.nw"
 friend F operator-(const F& a) { return chain(a, -a.v_, [] { return S(-1.0); }); }
 friend F operator+(const F& a) { return a; }
 friend F operator+(const F& a, double c) { F r(a); r.v_ += c; return r; }
@@ -223,7 +231,7 @@ friend F operator/(double c, const F& a) {
     const S q = c / a.v_;
     return chain(a, q, [&] { return -(q / a.v_); });
 }
-#line 355 "lit/ad.nw"
+#line 359 "lit/ad.nw"
 F& operator+=(const F& b) { return accumulate(b, 1.0); }
 F& operator-=(const F& b) { return accumulate(b, -1.0); }
 F& operator*=(const F& b) { return *this = *this * b; }
@@ -233,11 +241,12 @@ friend void add_product(F& acc, const F& a, const F& b) {     // acc += a b; no 
     if (na != 0 && nb != 0 && na != nb) throw mismatch("*", na, nb);
     if (na != 0 || nb != 0) acc.grow_to(std::max(na, nb), "add_product");
     S* r = acc.d_.data();
-    for (int i = 0; i < na; ++i) add_product(r[i], b.v_, a.d_.data()[i]);
-    for (int i = 0; i < nb; ++i) add_product(r[i], a.v_, b.d_.data()[i]);
-    add_product(acc.v_, a.v_, b.v_);
+    const ProductScope<S> scope;
+    for (int i = 0; i < na; ++i) scope.fma(r[i], b.v_, a.d_.data()[i]);
+    for (int i = 0; i < nb; ++i) scope.fma(r[i], a.v_, b.d_.data()[i]);
+    scope.fma(acc.v_, a.v_, b.v_);
 }
-#line 393 "lit/ad.nw"
+#line 398 "lit/ad.nw"
 friend F sqr(const F& a) { return chain(a, sqr(a.v_), [&] { return 2.0 * a.v_; }); }
 friend F sqrt(const F& a) {
     const S s = sqrt(a.v_);
@@ -257,7 +266,7 @@ friend F asin(const F& a) { return chain(a, asin(a.v_), [&] { return 1.0 / root_
 friend F acos(const F& a) { return chain(a, acos(a.v_), [&] { return -1.0 / root_one_minus_sqr(a.v_, "acos"); }); }
 friend bool certainly_positive(const F& a) { return certainly_positive(a.v_); }
 friend bool operator==(const F& a, const F& b) { return a.v_ == b.v_; }
-#line 437 "lit/ad.nw"
+#line 442 "lit/ad.nw"
 friend F pow(const F& a, int n) {
     if (n == 0) return F(1.0);
     return chain(a, pow(a.v_, n), [&] { return double(n) * pow(a.v_, n - 1); });
@@ -279,7 +288,7 @@ private:
     S v_;
     detail::Directions<S, N> d_;
 };
-#line 468 "lit/ad.nw"
+#line 483 "lit/ad.nw"
 template <class S, int N> struct Constants<F<S, N>> {
     static F<S, N> decimal(std::string_view text) { return F<S, N>(Constants<S>::decimal(text)); }
     static F<S, N> pi() { return F<S, N>(Constants<S>::pi()); }
@@ -291,14 +300,14 @@ std::ostream& operator<<(std::ostream& os, const F<S, N>& a) {
     return os << '}';
 }
 
-#line 672 "lit/ad.nw"
+#line 687 "lit/ad.nw"
 enum class TaylorOp : unsigned char {
     input, add, sub, neg, mul, div, add_const, const_sub, mul_const, div_const, const_div,
     sqr, sqrt, exp, log, sin_cos, tan, atan, asin, acos, pow_const
 };
-#line 1479 "lit/ad.nw"
+#line 1495 "lit/ad.nw"
 template <class S> class TaylorTape;
-#line 609 "lit/ad.nw"
+#line 624 "lit/ad.nw"
 template <class S>
 class T {
 public:
@@ -316,7 +325,7 @@ public:
     T& operator-=(const T& b) { return *this = *this - b; }
     T& operator*=(const T& b) { return *this = *this * b; }
     T& operator/=(const T& b) { return *this = *this / b; }
-#line 1053 "lit/ad.nw"
+#line 1069 "lit/ad.nw"
 using Op = TaylorOp;
 static T with_const(Op op, const T& a, const S& c) { return a.tape_->record(op, a, nullptr, &c); }
 static T both(Op op, const T& a, const T& b) { return a.tape_->record(op, a, &b); }
@@ -338,7 +347,7 @@ friend T operator/(const T& a, const T& b) {
 }
 friend T operator-(const T& a) { return a.is_constant() ? T(-a.c_) : a.tape_->record(Op::neg, a); }
 friend T operator+(const T& a) { return a; }
-#line 1080 "lit/ad.nw"
+#line 1096 "lit/ad.nw"
 template <class Fn> static T unary(Op op, const T& a, Fn fn) {
     return a.is_constant() ? T(fn(a.c_)) : a.tape_->record(op, a);
 }
@@ -354,7 +363,7 @@ friend T sin(const T& a) { return a.is_constant() ? T(sin(a.c_)) : a.tape_->sin_
 friend T cos(const T& a) { return a.is_constant() ? T(cos(a.c_)) : a.tape_->sin_cos(a, true); }
 friend bool certainly_positive(const T& a) { return certainly_positive(a[0]); }
 friend bool operator==(const T& a, const T& b) { return a[0] == b[0]; }   // values, as for F
-#line 1102 "lit/ad.nw"
+#line 1118 "lit/ad.nw"
 friend T pow(const T& a, int n) { return a.is_constant() ? T(pow(a.c_, n)) : integer_power(a, n); }
 friend T pow(const T& a, double r) { return pow(a, T(S(r))); }
 friend T pow(const T& a, const T& b) {
@@ -378,7 +387,7 @@ static T integer_power(const T& a, int n) {
         base = sqr(base);
     }
 }
-#line 627 "lit/ad.nw"
+#line 642 "lit/ad.nw"
 private:
     friend class TaylorTape<S>;
     T(TaylorTape<S>* tape, int id) : tape_(tape), id_(id), c_(0.0) {}
@@ -386,7 +395,7 @@ private:
     int id_ = -1;
     S c_;
 };
-#line 679 "lit/ad.nw"
+#line 694 "lit/ad.nw"
 template <class S>
 class TaylorTape {
 public:
@@ -398,20 +407,20 @@ public:
     T<S> input();                                         // a new independent series
     void eval(int k) { eval_upto(k, size() - 1, false); } // every node to order k
     void reset();                                         // forget all coefficients
-#line 711 "lit/ad.nw"
+#line 726 "lit/ad.nw"
 int owner(int series) const { return owner_[static_cast<std::size_t>(series)]; }
 const S& coefficient(int series, int k) const;
 void set(int series, int k, const S& c);
 void eval_upto(int k, int last_node, bool dependencies_only);
 T<S> record(TaylorOp op, const T<S>& a, const T<S>* b = nullptr, const S* c = nullptr);
 T<S> sin_cos(const T<S>& a, bool cosine);
-#line 691 "lit/ad.nw"
+#line 706 "lit/ad.nw"
 private:
     struct Node {
         TaylorOp op;
         int a = -1, b = -1, c = -1, out = -1, aux = -1, scratch = -1, done = 0;
     };
-#line 720 "lit/ad.nw"
+#line 735 "lit/ad.nw"
 int new_series(int node) {
     series_.push_back(std::make_unique<S[]>(static_cast<std::size_t>(order_) + 1));
     owner_.push_back(node);
@@ -428,7 +437,7 @@ void check_order(int k, const char* what) const {
                       ", outside 0.." + std::to_string(order_) + " (the tape's maximum order)");
 }
 void compute(Node& nd, int k);
-#line 697 "lit/ad.nw"
+#line 712 "lit/ad.nw"
     int order_;
     std::vector<Node> nodes_;
     std::vector<std::unique_ptr<S[]>> series_;
@@ -436,13 +445,14 @@ void compute(Node& nd, int k);
     std::vector<int> sin_cos_of_;     // series -> its sine-cosine node, or -1
     std::vector<S> consts_;
 };
-#line 1482 "lit/ad.nw"
+#line 1498 "lit/ad.nw"
 namespace detail {
-#line 893 "lit/ad.nw"
+#line 908 "lit/ad.nw"
 template <class S> S convolve(const S* a, const S* b, int k, int lo, int hi) {   // sum a_j b_(k-j)
     if (lo > hi) return S(0.0);
     S acc = a[lo] * b[k - lo];
-    for (int j = lo + 1; j <= hi; ++j) add_product(acc, a[j], b[k - j]);
+    const ProductScope<S> scope;
+    for (int j = lo + 1; j <= hi; ++j) scope.fma(acc, a[j], b[k - j]);
     return acc;
 }
 template <class S> S square_sum(const S* c, int k, int lo) {    // sum_(j=lo)^(k-lo) c_j c_(k-j)
@@ -453,9 +463,9 @@ template <class S> S square_sum(const S* c, int k, int lo) {    // sum_(j=lo)^(k
     if (middle) acc += sqr(c[k / 2]);
     return acc;
 }
-#line 1484 "lit/ad.nw"
+#line 1500 "lit/ad.nw"
 }  // namespace detail
-#line 749 "lit/ad.nw"
+#line 764 "lit/ad.nw"
 template <class S> TaylorTape<S>::TaylorTape(int max_order) : order_(max_order) {
     if (max_order < 0 || max_order > 10000)
         throw AdError("verimob::TaylorTape: maximum order " + std::to_string(max_order) +
@@ -467,7 +477,7 @@ template <class S> T<S> TaylorTape<S>::input() {
     nodes_.push_back(nd);
     return T<S>(this, nd.out);
 }
-#line 763 "lit/ad.nw"
+#line 778 "lit/ad.nw"
 template <class S>
 T<S> TaylorTape<S>::record(TaylorOp op, const T<S>& a, const T<S>* b, const S* c) {
     if (a.tape_ != this || (b && b->tape_ != this))
@@ -492,7 +502,7 @@ T<S> TaylorTape<S>::record(TaylorOp op, const T<S>& a, const T<S>* b, const S* c
     }
     return T<S>(this, n.out);
 }
-#line 793 "lit/ad.nw"
+#line 808 "lit/ad.nw"
 template <class S> T<S> TaylorTape<S>::sin_cos(const T<S>& a, bool cosine) {
     int id = sin_cos_of_[static_cast<std::size_t>(a.id_)];
     if (id < 0) {
@@ -503,7 +513,7 @@ template <class S> T<S> TaylorTape<S>::sin_cos(const T<S>& a, bool cosine) {
     const Node& nd = nodes_[static_cast<std::size_t>(id)];
     return T<S>(this, cosine ? nd.aux : nd.out);
 }
-#line 814 "lit/ad.nw"
+#line 829 "lit/ad.nw"
 template <class S> const S& TaylorTape<S>::coefficient(int series, int k) const {
     check_order(k, "coefficient");
     const Node& nd = node_of(series);
@@ -514,7 +524,7 @@ template <class S> const S& TaylorTape<S>::coefficient(int series, int k) const 
                       (nd.op == TaylorOp::input ? " has not been set" : " is not known; call eval(k)"));
     return coef(series)[k];
 }
-#line 827 "lit/ad.nw"
+#line 842 "lit/ad.nw"
 template <class S> void TaylorTape<S>::set(int series, int k, const S& c) {
     check_order(k, "set");
     Node& nd = node_of(series);
@@ -533,7 +543,7 @@ template <class S> void TaylorTape<S>::set(int series, int k, const S& c) {
 template <class S> void TaylorTape<S>::reset() {
     for (Node& m : nodes_) m.done = 0;
 }
-#line 858 "lit/ad.nw"
+#line 873 "lit/ad.nw"
 template <class S> void TaylorTape<S>::eval_upto(int k, int last, bool dependencies_only) {
     check_order(k, "eval");
     std::vector<char> needed;
@@ -559,7 +569,7 @@ template <class S> void TaylorTape<S>::eval_upto(int k, int last, bool dependenc
         }
     }
 }
-#line 919 "lit/ad.nw"
+#line 935 "lit/ad.nw"
 template <class S> void TaylorTape<S>::compute(Node& nd, int k) {
     const S* a = coef(nd.a);
     const S* b = nd.b >= 0 ? coef(nd.b) : nullptr;
@@ -570,7 +580,7 @@ template <class S> void TaylorTape<S>::compute(Node& nd, int k) {
     const double kd = k;
     switch (nd.op) {
     case TaylorOp::input: break;
-#line 940 "lit/ad.nw"
+#line 956 "lit/ad.nw"
 case TaylorOp::add: c[k] = a[k] + b[k]; break;
 case TaylorOp::sub: c[k] = a[k] - b[k]; break;
 case TaylorOp::neg: c[k] = -a[k]; break;
@@ -584,7 +594,7 @@ case TaylorOp::div: c[k] = (a[k] - detail::convolve(c, b, k, 0, k - 1)) / b[0]; 
 case TaylorOp::const_div:
     c[k] = k == 0 ? *g / a[0] : -detail::convolve(c, a, k, 0, k - 1) / a[0];
     break;
-#line 959 "lit/ad.nw"
+#line 975 "lit/ad.nw"
 case TaylorOp::sqrt:
     if (k == 0) { c[0] = sqrt(a[0]); break; }
     if (!detail::certainly_nonzero(c[0]))
@@ -601,7 +611,7 @@ case TaylorOp::pow_const: {
     c[k] = acc / (kd * a[0]);
     break;
 }
-#line 978 "lit/ad.nw"
+#line 994 "lit/ad.nw"
 case TaylorOp::exp:
     if (k == 0) { c[0] = exp(a[0]); break; }
     d[k] = a[k] * kd;
@@ -612,7 +622,7 @@ case TaylorOp::log:
     c[k] = (a[k] - detail::convolve(d, a, k, 1, k - 1) / kd) / a[0];
     d[k] = c[k] * kd;
     break;
-#line 994 "lit/ad.nw"
+#line 1010 "lit/ad.nw"
 case TaylorOp::sin_cos:
     if (k == 0) { c[0] = sin(a[0]); w[0] = cos(a[0]); break; }
     d[k] = a[k] * kd;
@@ -625,7 +635,7 @@ case TaylorOp::tan:
     c[k] = detail::convolve(d, w, k, 1, k) / kd;
     w[k] = detail::square_sum(c, k, 0);
     break;
-#line 1016 "lit/ad.nw"
+#line 1032 "lit/ad.nw"
 case TaylorOp::atan:
     if (k == 0) { c[0] = atan(a[0]); w[0] = 1.0 + sqr(a[0]); d[0] = S(0.0); break; }
     w[k] = detail::square_sum(a, k, 0);
@@ -650,11 +660,11 @@ case TaylorOp::acos: {
     d[k] = c[k] * kd;
     break;
 }
-#line 934 "lit/ad.nw"
+#line 950 "lit/ad.nw"
     }
     (void)b; (void)g; (void)w; (void)d; (void)kd;
 }
-#line 643 "lit/ad.nw"
+#line 658 "lit/ad.nw"
 template <class S> const S& T<S>::operator[](int k) const {
     if (!is_constant()) return tape_->coefficient(id_, k);
     if (k < 0) throw AdError("verimob::T: coefficient " + std::to_string(k) + " requested");
@@ -670,7 +680,7 @@ template <class S> void T<S>::set(int k, const S& c) {
                       "create the variable with TaylorTape::input()");
     tape_->set(id_, k, c);
 }
-#line 1128 "lit/ad.nw"
+#line 1144 "lit/ad.nw"
 template <class S> struct Constants<T<S>> {
     static T<S> decimal(std::string_view text) { return T<S>(Constants<S>::decimal(text)); }
     static T<S> pi() { return T<S>(Constants<S>::pi()); }
@@ -679,11 +689,11 @@ template <class S> std::ostream& operator<<(std::ostream& os, const T<S>& a) {
     if (a.is_constant()) return os << "T{" << a[0] << "}";
     return os << "T{series #" << a.series() << "}";
 }
-#line 1491 "lit/ad.nw"
+#line 1507 "lit/ad.nw"
 }  // namespace verimob
 
 namespace Eigen {
-#line 1149 "lit/ad.nw"
+#line 1165 "lit/ad.nw"
 template <class S, int N> struct NumTraits<verimob::F<S, N>> : GenericNumTraits<verimob::F<S, N>> {
     using Real = verimob::F<S, N>;
     using NonInteger = Real;
@@ -697,7 +707,7 @@ template <class S, int N> struct NumTraits<verimob::F<S, N>> : GenericNumTraits<
     static Real lowest() { return Real(NumTraits<S>::lowest()); }
     static int digits10() { return NumTraits<S>::digits10(); }
 };
-#line 1165 "lit/ad.nw"
+#line 1181 "lit/ad.nw"
 template <class S> struct NumTraits<verimob::T<S>> : GenericNumTraits<verimob::T<S>> {
     using Real = verimob::T<S>;
     using NonInteger = Real;
@@ -711,7 +721,7 @@ template <class S> struct NumTraits<verimob::T<S>> : GenericNumTraits<verimob::T
     static Real lowest() { return Real(NumTraits<S>::lowest()); }
     static int digits10() { return NumTraits<S>::digits10(); }
 };
-#line 1181 "lit/ad.nw"
+#line 1197 "lit/ad.nw"
 template <class S, int N, typename Op>
 struct ScalarBinaryOpTraits<verimob::F<S, N>, double, Op> { using ReturnType = verimob::F<S, N>; };
 template <class S, int N, typename Op>
@@ -724,22 +734,22 @@ template <class S, typename Op>
 struct ScalarBinaryOpTraits<verimob::T<S>, double, Op> { using ReturnType = verimob::T<S>; };
 template <class S, typename Op>
 struct ScalarBinaryOpTraits<double, verimob::T<S>, Op> { using ReturnType = verimob::T<S>; };
-#line 1495 "lit/ad.nw"
+#line 1511 "lit/ad.nw"
 }  // namespace Eigen
 
 namespace verimob {
-#line 1199 "lit/ad.nw"
+#line 1215 "lit/ad.nw"
 static_assert(Scalar<F<double>> && Scalar<F<Interval>> && Scalar<F<F<double>>>);
 static_assert(Scalar<F<double, 4>> && Scalar<F<Interval, 4>>);
 static_assert(Scalar<T<double>> && Scalar<T<Interval>> && Scalar<T<F<Interval>>>);
-#line 1225 "lit/ad.nw"
+#line 1241 "lit/ad.nw"
 template <class S> VectorX<F<S>> seed_directions(const VectorX<S>& x) {
     const int n = static_cast<int>(x.size());
     VectorX<F<S>> v(n);
     for (int i = 0; i < n; ++i) { v(i) = F<S>(x(i)); v(i).diff(i, n); }
     return v;
 }
-#line 1234 "lit/ad.nw"
+#line 1250 "lit/ad.nw"
 template <class S, class Fn>
 std::pair<VectorX<S>, MatrixX<S>> value_and_jacobian(const Fn& g, const VectorX<S>& x) {
     const int n = static_cast<int>(x.size());
@@ -752,7 +762,7 @@ std::pair<VectorX<S>, MatrixX<S>> value_and_jacobian(const Fn& g, const VectorX<
     }
     return {value, jac};
 }
-#line 1273 "lit/ad.nw"
+#line 1289 "lit/ad.nw"
 template <class C, class Fn>
 class OdeTaylorExpander {
 public:
@@ -771,7 +781,7 @@ public:
     }
     OdeTaylorExpander(const OdeTaylorExpander&) = delete;       // handles point into tape_
     OdeTaylorExpander& operator=(const OdeTaylorExpander&) = delete;
-#line 1302 "lit/ad.nw"
+#line 1318 "lit/ad.nw"
 int order() const noexcept { return tape_.max_order(); }
 int dimension() const noexcept { return static_cast<int>(x_.size()); }
 int tape_size() const noexcept { return tape_.size(); }      // nodes recorded
@@ -788,7 +798,7 @@ const std::vector<VectorX<C>>& expand() {
     expanded_ = true;
     return coeff_;
 }
-#line 1321 "lit/ad.nw"
+#line 1337 "lit/ad.nw"
 const std::vector<VectorX<C>>& expand(const VectorX<C>& x0, const C& t0) {
     if (x0.size() != x_.size())
         throw AdError("verimob::OdeTaylorExpander::expand: initial state of dimension " +
@@ -804,7 +814,7 @@ void set_point(const VectorX<C>& x0, const C& t0) {
     t_.set(0, t0);
     for (int k = 1; k <= order(); ++k) t_.set(k, C(k == 1 ? 1.0 : 0.0));
 }
-#line 1292 "lit/ad.nw"
+#line 1308 "lit/ad.nw"
 private:
     TaylorTape<C> tape_;
     VectorX<T<C>> x_, y_;
@@ -812,7 +822,7 @@ private:
     std::vector<VectorX<C>> coeff_;
     bool expanded_ = false;
 };
-#line 1351 "lit/ad.nw"
+#line 1367 "lit/ad.nw"
 template <class S> struct TaylorJacobians {
     std::vector<VectorX<S>> coeff;   // coeff[k](i) = x_i^(k)(t0) / k!
     std::vector<MatrixX<S>> jac;     // jac[k](i, j) = d coeff[k](i) / d x0(j)
@@ -832,7 +842,7 @@ TaylorJacobians<S> split_jacobians(const std::vector<VectorX<F<S>>>& c, int n) {
     }
     return r;
 }
-#line 1373 "lit/ad.nw"
+#line 1389 "lit/ad.nw"
 template <class S, class Fn>
 std::vector<VectorX<S>> taylor_coefficients(const Fn& f, const VectorX<S>& x0,
                                             const std::type_identity_t<S>& t0, int order) {
@@ -845,7 +855,7 @@ TaylorJacobians<S> taylor_coefficient_jacobians(const Fn& f, const VectorX<S>& x
     OdeTaylorExpander<F<S>, Fn> e(f, seed_directions(x0), F<S>(t0), order);
     return split_jacobians(e.expand(), static_cast<int>(x0.size()));
 }
-#line 1391 "lit/ad.nw"
+#line 1407 "lit/ad.nw"
 template <class S, class Fn>
 class OdeTaylorJacobianExpander {
 public:
@@ -859,5 +869,5 @@ public:
 private:
     OdeTaylorExpander<F<S>, Fn> e_;
 };
-#line 1505 "lit/ad.nw"
+#line 1521 "lit/ad.nw"
 }  // namespace verimob

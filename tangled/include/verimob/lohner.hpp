@@ -1,10 +1,11 @@
 // Tangled from lit/lohner.nw by notangle; do not edit: edit lit/lohner.nw and run make tangle.
-#line 853 "lit/lohner.nw"
+#line 986 "lit/lohner.nw"
 // verimob/lohner.hpp — verified IVP solver: interval Taylor series, Lohner's QR method.
 #pragma once
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <ctime>
 #include <fstream>
 #include <functional>
@@ -22,13 +23,13 @@
 #include "verimob/linalg.hpp"
 
 namespace verimob {
-#line 845 "lit/lohner.nw"
+#line 978 "lit/lohner.nw"
 inline double thread_cpu_seconds() {
     timespec ts{};
     clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
     return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
-#line 586 "lit/lohner.nw"
+#line 608 "lit/lohner.nw"
 inline IVector inflate(const IVector& x, double rel, double abs_) {
     IVector y(x.size());
     for (Eigen::Index i = 0; i < x.size(); ++i) {
@@ -39,6 +40,11 @@ inline IVector inflate(const IVector& x, double rel, double abs_) {
 }
 inline IVector hull(const IVector& x, const IVector& y) {
     IVector z(x.size());
+    for (Eigen::Index i = 0; i < x.size(); ++i) z(i) = hull(x(i), y(i));
+    return z;
+}
+inline IMatrix hull(const IMatrix& x, const IMatrix& y) {
+    IMatrix z(x.rows(), x.cols());
     for (Eigen::Index i = 0; i < x.size(); ++i) z(i) = hull(x(i), y(i));
     return z;
 }
@@ -53,7 +59,13 @@ inline IVector intersect_or_first(const IVector& x, const IVector& y) {
         if (auto v = intersect(x(i), y(i))) z(i) = *v;
     return z;
 }
-#line 135 "lit/lohner.nw"
+inline IMatrix intersect_or_first(const IMatrix& x, const IMatrix& y) {
+    IMatrix z(x);
+    for (Eigen::Index i = 0; i < x.size(); ++i)
+        if (auto v = intersect(x(i), y(i))) z(i) = *v;
+    return z;
+}
+#line 136 "lit/lohner.nw"
 enum class SetRepresentation { Box, Parallelepiped, QR, Doubleton };
 
 inline const char* to_string(SetRepresentation s) {
@@ -65,7 +77,7 @@ inline const char* to_string(SetRepresentation s) {
     }
     return "?";
 }
-#line 163 "lit/lohner.nw"
+#line 164 "lit/lohner.nw"
 // A^{-1} enclosed from an approximate inverse R, or nothing when ||I - R A|| >= 1.
 inline std::optional<IMatrix> enclose_inverse(const Eigen::MatrixXd& A, const Eigen::MatrixXd& R) {
     const Eigen::Index n = A.rows();
@@ -81,7 +93,7 @@ inline std::optional<IMatrix> enclose_inverse(const Eigen::MatrixXd& A, const Ei
     const IMatrix N = IMatrix::Identity(n, n) + IMatrix::Constant(n, n, Interval(-eta, eta));
     return IMatrix(N * R.template cast<Interval>());
 }
-#line 181 "lit/lohner.nw"
+#line 182 "lit/lohner.nw"
 struct Basis { Eigen::MatrixXd A; IMatrix inverse; };
 
 inline Basis identity_basis(Eigen::Index n) {
@@ -99,7 +111,7 @@ inline Basis next_basis(SetRepresentation set, const Eigen::MatrixXd& B, const I
         R = B.fullPivLu().inverse();
     } else {
         
-#line 207 "lit/lohner.nw"
+#line 220 "lit/lohner.nw"
 std::vector<Eigen::Index> order(static_cast<std::size_t>(n));
 for (Eigen::Index j = 0; j < n; ++j) order[static_cast<std::size_t>(j)] = j;
 auto scaled_length = [&](Eigen::Index j) { return B.col(j).norm() * width(r(j)); };
@@ -110,14 +122,22 @@ for (Eigen::Index j = 0; j < n; ++j) BP.col(j) = B.col(order[static_cast<std::si
 const Eigen::HouseholderQR<Eigen::MatrixXd> qr(BP);
 A = qr.householderQ() * Eigen::MatrixXd::Identity(n, n);
 R = A.transpose();
-#line 198 "lit/lohner.nw"
+#line 199 "lit/lohner.nw"
     }
     if (!A.allFinite() || !R.allFinite()) return identity_basis(n);
     auto inv = enclose_inverse(A, R);
     if (!inv) return identity_basis(n);
     return {A, *inv};
 }
-#line 251 "lit/lohner.nw"
+#line 210 "lit/lohner.nw"
+// The basis A_{k+1} and r_{k+1} = (A_{k+1}^{-1} S_k A_k) r_k + A_{k+1}^{-1} missed.
+inline std::pair<Basis, IVector> next_errors(SetRepresentation set, const IMatrix& SA, const IVector& r,
+                                             const IVector& missed) {
+    Basis b = next_basis(set, mid(SA), r);
+    IVector rn = (b.inverse * SA) * r + b.inverse * missed;
+    return {std::move(b), std::move(rn)};
+}
+#line 264 "lit/lohner.nw"
 enum class IvpStatus { Completed, NoAprioriEnclosure, StepSizeUnderflow, Stalled, WidthLimit,
                        EvaluationError };
 
@@ -132,7 +152,7 @@ inline const char* to_string(IvpStatus s) {
     }
     return "?";
 }
-#line 268 "lit/lohner.nw"
+#line 281 "lit/lohner.nw"
 struct LohnerOptions {
     int order = 20;                       // p: Taylor order of the step
     double tolerance = 1e-11;             // tau: local error target of the step size control
@@ -144,9 +164,12 @@ struct LohnerOptions {
     int stall_steps = 8;
     double stall_ratio = 1e-2;
     SetRepresentation set = SetRepresentation::Doubleton;
+    SetRepresentation doubleton_errors = SetRepresentation::Box;   // basis of the error part r_k
+    int jacobian_pieces = 4;              // pieces of the initial box that refine S_k (doubleton)
+    int piece_order = 6;                  // Taylor orders of S_k refined on the pieces
     std::vector<double> stop_at;          // times the steps must end on (exact output times)
 };
-#line 287 "lit/lohner.nw"
+#line 303 "lit/lohner.nw"
 inline void check_ivp_input(const LohnerOptions& o, const IVector& x0, double t0, double t_end) {
     auto fail = [](const std::string& what) {
         throw std::invalid_argument("verimob::LohnerIntegrator: " + what);
@@ -155,13 +178,17 @@ inline void check_ivp_input(const LohnerOptions& o, const IVector& x0, double t0
     if (!(o.tolerance > 0.0)) fail("tolerance must be positive");
     if (!(o.h_min > 0.0)) fail("minimum step h_min must be positive");
     if (!(o.h_max >= o.h_min)) fail("h_max must be at least h_min");
+    if (o.doubleton_errors == SetRepresentation::Doubleton) fail("doubleton_errors must be a basis, not a doubleton");
+    if (o.jacobian_pieces < 1 || o.jacobian_pieces > 64)
+        fail("jacobian_pieces " + std::to_string(o.jacobian_pieces) + " outside [1, 64]");
+    if (o.piece_order < 0) fail("piece_order must not be negative");
     if (!std::isfinite(t0) || !std::isfinite(t_end)) fail("t0 and t_end must be finite");
     if (!(t_end > t0)) fail("t_end " + std::to_string(t_end) + " is not after t0 " + std::to_string(t0));
     if (x0.size() == 0) fail("empty initial value");
     for (Eigen::Index i = 0; i < x0.size(); ++i)
         if (!is_bounded(x0(i))) fail("initial component " + std::to_string(i) + " is unbounded");
 }
-#line 316 "lit/lohner.nw"
+#line 336 "lit/lohner.nw"
 struct IvpStep {
     double t0, t1;
     IVector enclosure;   // contains x(t1) for every initial value in the set
@@ -182,7 +209,7 @@ struct IvpResult {
     IVector at(double t) const;
     void write_csv(const std::string& path) const;
 };
-#line 339 "lit/lohner.nw"
+#line 359 "lit/lohner.nw"
 inline IVector IvpResult::at(double t) const {
     if (t == t0) return initial;
     for (const IvpStep& s : steps) {
@@ -212,7 +239,7 @@ inline void IvpResult::write_csv(const std::string& path) const {
         out << '\n';
     }
 }
-#line 377 "lit/lohner.nw"
+#line 397 "lit/lohner.nw"
 template <class Fn>
 class LohnerIntegrator {
 public:
@@ -222,7 +249,7 @@ public:
                         std::vector<std::string> names = {}) const;
 private:
     
-#line 395 "lit/lohner.nw"
+#line 415 "lit/lohner.nw"
 struct State {
     double t;
     Eigen::VectorXd m;   // the point \hat x_k
@@ -232,20 +259,21 @@ struct State {
     IVector r;           // the box r_k
     IVector box;         // the box enclosure of x(t_k)
 };
-#line 386 "lit/lohner.nw"
+#line 406 "lit/lohner.nw"
     
-#line 489 "lit/lohner.nw"
+#line 509 "lit/lohner.nw"
 std::optional<IvpStep> step(State& s, double& h, double t_end, double h_cap, IvpResult& res) const;
 double predict_step(const std::vector<IVector>& point_coeff) const;
+void refine_on_pieces(const State& s, TaylorJacobians<Interval>& bj) const;
 std::optional<IVector> apriori(const std::vector<IVector>& box_coeff, double t, double t1,
                                std::string& why) const;
-#line 387 "lit/lohner.nw"
+#line 407 "lit/lohner.nw"
     Fn f_;
     LohnerOptions o_;
 };
 
 template <class Fn> using TMoAWAIntegrator = LohnerIntegrator<Fn>;
-#line 407 "lit/lohner.nw"
+#line 427 "lit/lohner.nw"
 template <class Fn>
 IvpResult LohnerIntegrator<Fn>::integrate(const IVector& x0, double t0, double t_end,
                                           std::vector<std::string> names) const {
@@ -253,7 +281,7 @@ IvpResult LohnerIntegrator<Fn>::integrate(const IVector& x0, double t0, double t
     const auto cpu_start = thread_cpu_seconds();
     IvpResult res;
     
-#line 435 "lit/lohner.nw"
+#line 455 "lit/lohner.nw"
 if (names.empty())
     for (Eigen::Index i = 0; i < x0.size(); ++i) names.push_back("x" + std::to_string(i));
 if (static_cast<Eigen::Index>(names.size()) != x0.size())
@@ -262,20 +290,20 @@ if (static_cast<Eigen::Index>(names.size()) != x0.size())
 res.names = std::move(names);
 res.t0 = t0;
 res.initial = x0;
-#line 414 "lit/lohner.nw"
+#line 434 "lit/lohner.nw"
     
-#line 427 "lit/lohner.nw"
+#line 447 "lit/lohner.nw"
 const Eigen::Index n = x0.size();
 State s{t0, mid(x0), Eigen::MatrixXd::Zero(n, n), x0 - mid(x0).template cast<Interval>(),
         Eigen::MatrixXd::Identity(n, n), IVector::Zero(n), x0};
 if (o_.set == SetRepresentation::Doubleton) s.C = Eigen::MatrixXd::Identity(n, n);
 else std::swap(s.r0, s.r);                       // fold the initial box into r
-#line 415 "lit/lohner.nw"
+#line 435 "lit/lohner.nw"
     double h = o_.h_max;
     std::vector<double> accepted;
     while (s.t < t_end) {
         
-#line 451 "lit/lohner.nw"
+#line 471 "lit/lohner.nw"
 std::optional<IvpStep> step;
 try {
     step = this->step(s, h, t_end, accepted.empty() ? o_.h_max : 2.0 * accepted.back(), res);
@@ -286,7 +314,7 @@ try {
 if (!step) break;
 accepted.push_back(step->t1 - step->t0);
 res.steps.push_back(*step);
-#line 465 "lit/lohner.nw"
+#line 485 "lit/lohner.nw"
 if (max_width(step->enclosure) > o_.max_width) {
     res.status = IvpStatus::WidthLimit;
     res.message = "width " + std::to_string(max_width(step->enclosure)) + " at t = " +
@@ -306,19 +334,20 @@ if (static_cast<int>(accepted.size()) > o_.stall_steps) {
         break;
     }
 }
-#line 419 "lit/lohner.nw"
+#line 439 "lit/lohner.nw"
     }
     res.t_reached = s.t;
     res.cpu_seconds = thread_cpu_seconds() - cpu_start;
     return res;
 }
-#line 502 "lit/lohner.nw"
+#line 523 "lit/lohner.nw"
 template <class Fn>
 std::optional<IvpStep> LohnerIntegrator<Fn>::step(State& s, double& h, double t_end, double h_cap,
                                                   IvpResult& res) const {
     const int p = o_.order;
     const std::vector<IVector> pc = taylor_coefficients(f_, IVector(s.m.template cast<Interval>()), Interval(s.t), p);
-    const TaylorJacobians<Interval> bj = taylor_coefficient_jacobians(f_, s.box, Interval(s.t), p - 1);
+    TaylorJacobians<Interval> bj = taylor_coefficient_jacobians(f_, s.box, Interval(s.t), p - 1);
+    if (o_.set == SetRepresentation::Doubleton && o_.jacobian_pieces > 1) refine_on_pieces(s, bj);
     h = std::min({predict_step(pc), h_cap, o_.h_max, t_end - s.t});
     for (double ts : o_.stop_at)                  // end exactly on the next output time
         if (ts > s.t && ts < t_end) { h = std::min(h, ts - s.t); t_end = std::min(t_end, ts); }
@@ -329,7 +358,7 @@ std::optional<IvpStep> LohnerIntegrator<Fn>::step(State& s, double& h, double t_
     Interval hI;
     for (;;) {
         
-#line 531 "lit/lohner.nw"
+#line 553 "lit/lohner.nw"
 for (;;) {
     t1 = (t_end - s.t <= h) ? t_end : s.t + h;
     y = apriori(bj.coeff, s.t, t1, why);
@@ -342,20 +371,20 @@ for (;;) {
         return std::nullopt;
     }
 }
-#line 518 "lit/lohner.nw"
+#line 540 "lit/lohner.nw"
         hI = Interval(t1) - Interval(s.t);
         
-#line 652 "lit/lohner.nw"
+#line 685 "lit/lohner.nw"
 fp = taylor_coefficients(f_, *y, Interval(s.t, t1), p)[static_cast<std::size_t>(p)];
 z = pow(hI, p) * fp;
 const double target = std::max(o_.tolerance, o_.remainder_fraction * max_width(s.box));
 const double wz = max_width(z);
 if (wz <= target || h <= 2.0 * o_.h_min) break;
 h *= std::max(0.1, 0.9 * std::pow(target / wz, 1.0 / p));
-#line 520 "lit/lohner.nw"
+#line 542 "lit/lohner.nw"
     }
     
-#line 661 "lit/lohner.nw"
+#line 694 "lit/lohner.nw"
 State next = s;
 IVector u = pc[static_cast<std::size_t>(p - 1)];
 IMatrix S = bj.jac[static_cast<std::size_t>(p - 1)];
@@ -368,19 +397,19 @@ const IMatrix SA = S * s.A.template cast<Interval>(), SC = S * s.C.template cast
 const IVector direct = u + SC * s.r0 + SA * s.r;
 const Eigen::VectorXd m_new = mid(u);
 const Eigen::MatrixXd C_new = mid(SC);
-const SetRepresentation error_set = o_.set == SetRepresentation::Doubleton ? SetRepresentation::QR : o_.set;
-const Basis basis = next_basis(error_set, mid(SA), s.r);
+const SetRepresentation error_set = o_.set == SetRepresentation::Doubleton ? o_.doubleton_errors : o_.set;
 const IVector missed = (SC - C_new.template cast<Interval>()) * s.r0 + (u - m_new.template cast<Interval>());
-next.r = (basis.inverse * SA) * s.r + basis.inverse * missed;
+auto [basis, r_new] = next_errors(error_set, SA, s.r, missed);
+next.r = std::move(r_new);
 next.m = m_new;
 next.C = C_new;
 next.A = basis.A;
 next.box = intersect_or_first(direct, m_new.template cast<Interval>() + next.C.template cast<Interval>() * s.r0 +
                                           next.A.template cast<Interval>() * next.r);
-#line 522 "lit/lohner.nw"
+#line 544 "lit/lohner.nw"
     IvpStep out{s.t, t1, next.box, *y, {}};
     
-#line 693 "lit/lohner.nw"
+#line 726 "lit/lohner.nw"
 out.inside = [pc, jac = bj.jac, fp, old = s, y = *y, p](double t) {
     const Interval tau = Interval(t) - Interval(old.t);
     IVector uu = pc[static_cast<std::size_t>(p - 1)];
@@ -394,12 +423,12 @@ out.inside = [pc, jac = bj.jac, fp, old = s, y = *y, p](double t) {
                       (SS * old.A.template cast<Interval>()) * old.r;
     return intersect_or_first(x, y);
 };
-#line 524 "lit/lohner.nw"
+#line 546 "lit/lohner.nw"
     s = next;
     s.t = t1;
     return out;
 }
-#line 557 "lit/lohner.nw"
+#line 579 "lit/lohner.nw"
 template <class Fn>
 std::optional<IVector> LohnerIntegrator<Fn>::apriori(const std::vector<IVector>& c, double t,
                                                      double t1, std::string& why) const {
@@ -423,7 +452,7 @@ std::optional<IVector> LohnerIntegrator<Fn>::apriori(const std::vector<IVector>&
     }
     return std::nullopt;
 }
-#line 617 "lit/lohner.nw"
+#line 650 "lit/lohner.nw"
 template <class Fn>
 double LohnerIntegrator<Fn>::predict_step(const std::vector<IVector>& c) const {
     double h = HUGE_VAL;
@@ -435,7 +464,41 @@ double LohnerIntegrator<Fn>::predict_step(const std::vector<IVector>& c) const {
     }
     return std::max(0.9 * h, o_.h_min);
 }
-#line 728 "lit/lohner.nw"
+#line 809 "lit/lohner.nw"
+template <class Fn>
+void LohnerIntegrator<Fn>::refine_on_pieces(const State& s, TaylorJacobians<Interval>& bj) const {
+    
+#line 836 "lit/lohner.nw"
+Eigen::Index k = 0;
+double longest = 0.0;
+for (Eigen::Index j = 0; j < s.r0.size(); ++j) {
+    const double l = s.C.col(j).norm() * width(s.r0(j));
+    if (l > longest) { longest = l; k = j; }
+}
+if (longest == 0.0) return;                      // a point initial value: nothing to cut
+#line 812 "lit/lohner.nw"
+    const int q = std::min(o_.piece_order, o_.order - 1), N = o_.jacobian_pieces;
+    const IVector errors = s.A.template cast<Interval>() * s.r;
+    const double lo = s.r0(k).lower(), hi = s.r0(k).upper();
+    auto cut = [&](int l) { return l == 0 ? lo : l == N ? hi : lo + (hi - lo) * l / N; };   // monotone in l
+    std::vector<IMatrix> hulls;
+    for (int l = 0; l < N; ++l) {
+        IVector r0l = s.r0;
+        r0l(k) = Interval(cut(l), cut(l + 1));
+        const IVector piece = intersect_or_first(
+            s.box, IVector(s.m.template cast<Interval>() + s.C.template cast<Interval>() * r0l + errors));
+        const TaylorJacobians<Interval> pj = taylor_coefficient_jacobians(f_, piece, Interval(s.t), q);
+        for (int i = 0; i <= q; ++i) {
+            const IMatrix& J = pj.jac[static_cast<std::size_t>(i)];
+            if (l == 0) hulls.push_back(J);
+            else hulls[static_cast<std::size_t>(i)] = hull(hulls[static_cast<std::size_t>(i)], J);
+        }
+    }
+    for (int i = 0; i <= q; ++i)
+        bj.jac[static_cast<std::size_t>(i)] = intersect_or_first(bj.jac[static_cast<std::size_t>(i)],
+                                                                 hulls[static_cast<std::size_t>(i)]);
+}
+#line 861 "lit/lohner.nw"
 struct SplitResult {
     std::vector<IVector> initial_pieces;
     std::vector<IvpResult> pieces;
@@ -449,14 +512,14 @@ struct SplitResult {
         return h;
     }
 };
-#line 749 "lit/lohner.nw"
+#line 882 "lit/lohner.nw"
 template <class Run>
 SplitResult split_and_integrate(const Run& run, const IVector& x0, double t_end, int max_pieces,
                                 int initial_pieces = 1) {
     const auto wall_start = std::chrono::steady_clock::now();
     SplitResult out;
     
-#line 782 "lit/lohner.nw"
+#line 915 "lit/lohner.nw"
 Eigen::Index wide = 0;
 for (Eigen::Index i = 1; i < x0.size(); ++i)
     if (width(x0(i)) > width(x0(wide))) wide = i;
@@ -474,20 +537,20 @@ out.pieces.resize(out.initial_pieces.size());
     for (std::size_t j = 0; j < out.pieces.size(); j += 2) out.pieces[j] = run(out.initial_pieces[j]);
     second.join();
 }
-#line 755 "lit/lohner.nw"
+#line 888 "lit/lohner.nw"
     for (;;) {
         
-#line 805 "lit/lohner.nw"
+#line 938 "lit/lohner.nw"
 std::size_t worst = 0;
 double first_end = HUGE_VAL;
 for (std::size_t i = 0; i < out.pieces.size(); ++i) {
     const double te = out.pieces[i].completed() ? t_end : out.pieces[i].t_reached;
     if (te < first_end) { first_end = te; worst = i; }
 }
-#line 757 "lit/lohner.nw"
+#line 890 "lit/lohner.nw"
         if (first_end >= t_end || static_cast<int>(out.pieces.size()) >= max_pieces) break;
         
-#line 814 "lit/lohner.nw"
+#line 947 "lit/lohner.nw"
 const IVector box = out.initial_pieces[worst];
 Eigen::Index k = 0;
 for (Eigen::Index i = 1; i < box.size(); ++i)
@@ -502,10 +565,10 @@ out.initial_pieces[worst] = left;
 out.pieces[worst] = std::move(left_result);
 out.initial_pieces.push_back(right);
 out.pieces.push_back(std::move(right_result));
-#line 759 "lit/lohner.nw"
+#line 892 "lit/lohner.nw"
     }
     
-#line 831 "lit/lohner.nw"
+#line 964 "lit/lohner.nw"
 out.t_reached = t_end;
 for (const IvpResult& r : out.pieces)
     if (!r.completed() && r.t_reached <= out.t_reached) {
@@ -513,7 +576,7 @@ for (const IvpResult& r : out.pieces)
         out.status = r.status;
         out.message = r.message;
     }
-#line 761 "lit/lohner.nw"
+#line 894 "lit/lohner.nw"
     out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     return out;
 }
@@ -527,5 +590,5 @@ SplitResult integrate_split(const Fn& f, const IVector& x0, double t0, double t_
     };
     return split_and_integrate(run, x0, t_end, max_pieces, initial_pieces);
 }
-#line 892 "lit/lohner.nw"
+#line 1027 "lit/lohner.nw"
 }  // namespace verimob

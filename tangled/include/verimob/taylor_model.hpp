@@ -1,5 +1,5 @@
 // Tangled from lit/taylormodel.nw by notangle; do not edit: edit lit/taylormodel.nw and run make tangle.
-#line 1360 "lit/taylormodel.nw"
+#line 1383 "lit/taylormodel.nw"
 // verimob/taylor_model.hpp — Taylor models with rigorous remainders.
 #pragma once
 #include <algorithm>
@@ -26,7 +26,7 @@ class TaylorModelError : public std::domain_error {
 public:
     using std::domain_error::domain_error;
 };
-#line 1382 "lit/taylormodel.nw"
+#line 1405 "lit/taylormodel.nw"
 namespace detail {
 #line 307 "lit/taylormodel.nw"
 inline double binomial(int n, int k) {
@@ -66,7 +66,7 @@ inline Interval fast_mul(const Interval& a, const Interval& b) {
     return Interval(down(std::min({p[0], p[1], p[2], p[3]})), up(std::max({p[0], p[1], p[2], p[3]})));
 }
 inline Interval symmetric(double e) { return Interval(-e, e); }
-#line 1386 "lit/taylormodel.nw"
+#line 1409 "lit/taylormodel.nw"
 }  // namespace detail
 #line 186 "lit/taylormodel.nw"
 class TaylorSpace {
@@ -255,7 +255,7 @@ inline TaylorModel TaylorModel::polynomial(int order, int vars, std::vector<doub
         if (!std::isfinite(v)) throw TaylorModelError("verimob::TaylorModel::polynomial: non-finite coefficient");
     return TaylorModel(&s, std::move(c), r);
 }
-#line 1393 "lit/taylormodel.nw"
+#line 1416 "lit/taylormodel.nw"
 inline TaylorModel reciprocal(const TaylorModel& x);
 namespace detail {
 #line 429 "lit/taylormodel.nw"
@@ -267,7 +267,7 @@ inline const TaylorSpace* common_space(const TaylorModel& a, const TaylorModel& 
                            std::to_string(a.vars()) + " variables and order " +
                            std::to_string(b.order()) + " in " + std::to_string(b.vars()) + " variables");
 }
-#line 1396 "lit/taylormodel.nw"
+#line 1419 "lit/taylormodel.nw"
 }  // namespace detail
 #line 470 "lit/taylormodel.nw"
 inline TaylorModel TaylorModel::plus_constant(const Interval& c) const {
@@ -423,7 +423,7 @@ inline TaylorModel& TaylorModel::operator+=(const TaylorModel& b) { return *this
 inline TaylorModel& TaylorModel::operator-=(const TaylorModel& b) { return *this = *this - b; }
 inline TaylorModel& TaylorModel::operator*=(const TaylorModel& b) { return *this = *this * b; }
 inline TaylorModel& TaylorModel::operator/=(const TaylorModel& b) { return *this = *this / b; }
-#line 1404 "lit/taylormodel.nw"
+#line 1427 "lit/taylormodel.nw"
 namespace detail {
 #line 760 "lit/taylormodel.nw"
 enum class Intrinsic { exp, log, sqrt, sin, cos, tan, atan, asin, acos, recip };
@@ -538,7 +538,7 @@ inline void check_intrinsic_domain(Intrinsic f, const Interval& X) {
         throw TaylorModelError(std::string("verimob::TaylorModel ") + name(f) + ": the range " +
                                describe(X) + " of the argument is not inside " + domain);
 }
-#line 1408 "lit/taylormodel.nw"
+#line 1431 "lit/taylormodel.nw"
 }  // namespace detail
 inline Interval bound_ldb(const TaylorModel& t, int iterations = 6);
 #line 898 "lit/taylormodel.nw"
@@ -645,7 +645,17 @@ inline TaylorModel substitute(const TaylorModel& t, int var, const Interval& v) 
     }
     return from_interval_coefficients(s, c, t.remainder());
 }
-#line 1054 "lit/taylormodel.nw"
+#line 1055 "lit/taylormodel.nw"
+inline TaylorModel truncate(const TaylorModel& t, int order) {
+    if (t.is_constant_space() || order >= t.order()) return t;
+    const TaylorSpace& low = TaylorSpace::get(order, t.vars());
+    const std::vector<double>& c = t.coefficients();
+    const std::size_t kept = low.size();
+    const double dropped = detail::abs_sum_upper(c.data() + kept, c.size() - kept);
+    return TaylorModelAccess::make(&low, std::vector<double>(c.begin(), c.begin() + static_cast<std::ptrdiff_t>(kept)),
+                                   detail::fast_add(t.remainder(), detail::symmetric(dropped)));
+}
+#line 1077 "lit/taylormodel.nw"
 inline TaylorModel integrate(const TaylorModel& t, int var) {
     const TaylorSpace& s = t.space();
     if (var < 0 || var >= s.vars())
@@ -668,7 +678,7 @@ inline TaylorModel integrate(const TaylorModel& t, int var) {
     const Interval r = Interval(0.0, 2.0) * t.remainder() + Interval(-dropped.upper(), dropped.upper());
     return from_interval_coefficients(s, c, r);
 }
-#line 1086 "lit/taylormodel.nw"
+#line 1109 "lit/taylormodel.nw"
 inline TaylorModel derivative_of_polynomial(const TaylorModel& t, int var) {
     const TaylorSpace& s = t.space();
     if (var < 0 || var >= s.vars())
@@ -684,7 +694,7 @@ inline TaylorModel derivative_of_polynomial(const TaylorModel& t, int var) {
     }
     return from_interval_coefficients(s, c, Interval(0.0));
 }
-#line 1110 "lit/taylormodel.nw"
+#line 1133 "lit/taylormodel.nw"
 inline TaylorModel compose(const TaylorModel& f, const std::vector<TaylorModel>& g) {
     const TaylorSpace& s = f.space();
     if (static_cast<int>(g.size()) != s.vars())
@@ -709,9 +719,9 @@ inline TaylorModel compose(const TaylorModel& f, const std::vector<TaylorModel>&
     }
     return sum;
 }
-#line 1418 "lit/taylormodel.nw"
+#line 1442 "lit/taylormodel.nw"
 namespace detail {
-#line 1170 "lit/taylormodel.nw"
+#line 1193 "lit/taylormodel.nw"
 // Interval coefficients of P(mu + rho z) in z, for the double coefficients c of P.
 inline std::vector<Interval> reexpand(const TaylorSpace& s, const std::vector<double>& c,
                                       const std::vector<double>& mu, const std::vector<double>& rho) {
@@ -734,7 +744,7 @@ inline std::vector<Interval> reexpand(const TaylorSpace& s, const std::vector<do
         if (c[k] == 0.0) continue;
         for (int i = 0; i < m; ++i) e[static_cast<std::size_t>(i)] = s.exponent(k, i);
         
-#line 1201 "lit/taylormodel.nw"
+#line 1224 "lit/taylormodel.nw"
 std::fill(t.begin(), t.end(), 0);
 for (;;) {
     Interval w(c[k]);
@@ -746,18 +756,18 @@ for (;;) {
     if (i == m) break;
     ++t[static_cast<std::size_t>(i)];
 }
-#line 1192 "lit/taylormodel.nw"
+#line 1215 "lit/taylormodel.nw"
     }
     return q;
 }
-#line 1215 "lit/taylormodel.nw"
+#line 1238 "lit/taylormodel.nw"
 inline Interval naive_range(const TaylorSpace& s, const std::vector<Interval>& q, int from_degree) {
     Interval sum(0.0);
     for (std::size_t k = s.first_of_degree(from_degree); k < s.size(); ++k)
         sum += q[k] * (s.all_even(k) && s.degree(k) > 0 ? Interval(0.0, 1.0) : Interval(-1.0, 1.0));
     return sum;
 }
-#line 1224 "lit/taylormodel.nw"
+#line 1247 "lit/taylormodel.nw"
 inline double ldb_lower(const TaylorSpace& s, const std::vector<double>& c, int iterations) {
     const int m = s.vars();
     std::vector<double> lo(static_cast<std::size_t>(m), -1.0), hi(static_cast<std::size_t>(m), 1.0);
@@ -775,7 +785,7 @@ inline double ldb_lower(const TaylorSpace& s, const std::vector<double>& c, int 
         for (int i = 0; i < m; ++i) lsum += Interval(mag(q[1 + static_cast<std::size_t>(i)]));
         best = std::max(best, (q[0] - lsum + H).lower());
         
-#line 1252 "lit/taylormodel.nw"
+#line 1275 "lit/taylormodel.nw"
 std::vector<Interval> corner(static_cast<std::size_t>(m));
 for (int i = 0; i < m; ++i)
     corner[static_cast<std::size_t>(i)] = Interval(mid(q[1 + static_cast<std::size_t>(i)]) > 0.0 ? lo[static_cast<std::size_t>(i)] : hi[static_cast<std::size_t>(i)]);
@@ -794,14 +804,14 @@ for (int i = 0; i < m; ++i) {
     else a = std::min(b, std::max(a, x.lower()));
     if (b - a < 0.9 * old) shrunk = true;
 }
-#line 1241 "lit/taylormodel.nw"
+#line 1264 "lit/taylormodel.nw"
         if (!shrunk) break;
     }
     return best;
 }
-#line 1422 "lit/taylormodel.nw"
+#line 1446 "lit/taylormodel.nw"
 }  // namespace detail
-#line 1278 "lit/taylormodel.nw"
+#line 1301 "lit/taylormodel.nw"
 inline Interval bound_ldb(const TaylorModel& t, int iterations) {
     if (t.is_constant_space()) return t.range();
     const TaylorSpace& s = t.space();
@@ -817,13 +827,13 @@ inline Interval bound_naive(const TaylorModel& t) { return t.range(); }
 inline bool certainly_positive(const TaylorModel& x) {
     return x.range().lower() > 0.0 || bound_ldb(x, 4).lower() > 0.0;
 }
-#line 1327 "lit/taylormodel.nw"
+#line 1350 "lit/taylormodel.nw"
 inline std::ostream& operator<<(std::ostream& os, const TaylorModel& t) {
     os << "TaylorModel(order " << t.order() << ", " << t.vars() << " variables, range "
        << to_string(t.range(), 9) << ", remainder " << to_string(t.remainder(), 3) << ")";
     return os;
 }
-#line 1312 "lit/taylormodel.nw"
+#line 1335 "lit/taylormodel.nw"
 template <> struct Constants<TaylorModel> {
     static TaylorModel decimal(std::string_view text) { return TaylorModel(Interval(text)); }
     static TaylorModel pi() { return TaylorModel(pi_interval()); }
@@ -833,11 +843,11 @@ template <> struct ParamCast<TaylorModel> {
     static TaylorModel from(const Interval& x) { return TaylorModel(x); }
 };
 static_assert(Scalar<TaylorModel>);
-#line 1426 "lit/taylormodel.nw"
+#line 1450 "lit/taylormodel.nw"
 }  // namespace verimob
 
 namespace Eigen {
-#line 1338 "lit/taylormodel.nw"
+#line 1361 "lit/taylormodel.nw"
 template <> struct NumTraits<verimob::TaylorModel> : GenericNumTraits<verimob::TaylorModel> {
     using Real = verimob::TaylorModel;
     using NonInteger = verimob::TaylorModel;
@@ -855,5 +865,5 @@ template <typename BinaryOp>
 struct ScalarBinaryOpTraits<verimob::TaylorModel, double, BinaryOp> { using ReturnType = verimob::TaylorModel; };
 template <typename BinaryOp>
 struct ScalarBinaryOpTraits<double, verimob::TaylorModel, BinaryOp> { using ReturnType = verimob::TaylorModel; };
-#line 1430 "lit/taylormodel.nw"
+#line 1454 "lit/taylormodel.nw"
 }  // namespace Eigen

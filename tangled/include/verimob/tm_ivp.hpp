@@ -1,5 +1,5 @@
 // Tangled from lit/taylormodel.nw by notangle; do not edit: edit lit/taylormodel.nw and run make tangle.
-#line 2332 "lit/taylormodel.nw"
+#line 2679 "lit/taylormodel.nw"
 // verimob/tm_ivp.hpp — verified IVP solver with Taylor models (COSY VI / RiOT type).
 #pragma once
 #include <algorithm>
@@ -18,7 +18,9 @@
 #include "verimob/taylor_model.hpp"
 
 namespace verimob {
-#line 1984 "lit/taylormodel.nw"
+#line 2022 "lit/taylormodel.nw"
+enum class RemainderControl { Interval, Parallelepiped, QR };
+
 struct TaylorModelIvpOptions {
     int order = 12;                 // total order of the models in (s, tau)
     double tolerance = 1e-16;       // target for the coefficients of tau-degree n
@@ -30,8 +32,19 @@ struct TaylorModelIvpOptions {
     double stall_ratio = 1e-2;
     double thin = 1e-12;            // components narrower (relative) than this stay constants
     bool ldb_enclosures = true;     // step-end boxes by the LDB (else naive)
+    RemainderControl remainder = RemainderControl::QR;   // how the remainder is carried
+    int jacobian_order = 4;         // order of the flow's Jacobian (at most order) for the linear remainder
 };
-#line 1999 "lit/taylormodel.nw"
+
+inline const char* to_string(RemainderControl c) {
+    switch (c) {
+        case RemainderControl::Interval: return "interval";
+        case RemainderControl::Parallelepiped: return "parallelepiped";
+        case RemainderControl::QR: return "QR";
+    }
+    return "?";
+}
+#line 2050 "lit/taylormodel.nw"
 inline void check_tm_ivp_input(const TaylorModelIvpOptions& o, const IVector& x0, double t0, double t_end) {
     auto fail = [](const std::string& what) {
         throw std::invalid_argument("verimob::TaylorModelIntegrator: " + what);
@@ -41,32 +54,33 @@ inline void check_tm_ivp_input(const TaylorModelIvpOptions& o, const IVector& x0
     if (!(o.h_min > 0.0)) fail("minimum step h_min must be positive");
     if (!(o.h_max >= o.h_min)) fail("h_max must be at least h_min");
     if (o.picard_tries < 1) fail("picard_tries must be at least 1");
+    if (o.jacobian_order < 1) fail("jacobian_order " + std::to_string(o.jacobian_order) + " is below 1");
     if (!std::isfinite(t0) || !std::isfinite(t_end)) fail("t0 and t_end must be finite");
     if (!(t_end > t0)) fail("t_end " + std::to_string(t_end) + " is not after t0 " + std::to_string(t0));
     if (x0.size() == 0) fail("empty initial value");
     for (Eigen::Index i = 0; i < x0.size(); ++i)
         if (!is_bounded(x0(i))) fail("initial component " + std::to_string(i) + " is unbounded");
 }
-#line 2248 "lit/taylormodel.nw"
+#line 2314 "lit/taylormodel.nw"
 inline std::function<IVector(double)> inside_step(const VectorX<TaylorModel>& over, const IVector& range,
-                                                  double t0, double t1) {
+                                                  const IVector& spread, double t0, double t1) {
     auto models = std::make_shared<const VectorX<TaylorModel>>(over);
     const Interval rho = (Interval(t1) - Interval(t0)) / 2.0;
-    return [models, range, rho, t0](double t) {
+    return [models, range, spread, rho, t0](double t) {
         const Interval tau = (Interval(t) - Interval(t0)) / rho - 1.0;
         const std::optional<Interval> in = intersect(tau, Interval(-1.0, 1.0));
         if (!in) return range;
         IVector x(models->size());
         for (Eigen::Index i = 0; i < models->size(); ++i) {
             const TaylorModel& m = (*models)(i);
-            const Interval b = bound_ldb(substitute(m, m.vars() - 1, *in), 4);
+            const Interval b = bound_ldb(substitute(m, m.vars() - 1, *in), 4) + spread(i);
             const std::optional<Interval> both = intersect(b, range(i));
             x(i) = both ? *both : b;
         }
         return x;
     };
 }
-#line 2017 "lit/taylormodel.nw"
+#line 2069 "lit/taylormodel.nw"
 template <class Fn>
 class TaylorModelIntegrator {
 public:
@@ -77,6 +91,9 @@ public:
                         std::vector<std::string> names = {}) const;
     using TMVector = VectorX<TaylorModel>;
     struct Step { TMVector x_end; IVector range; TMVector over; };
+    // The flow's Jacobian at the step end (column-major, d x d models) and the
+    // bound of the deviation it carries over the step.
+    struct Variation { TMVector end; IVector deviation; };
     // One verified step from the models xk at t to t1 (no step size control).
     std::optional<Step> flow(const TMVector& xk, double t, double t1) const {
         const Interval rho = (Interval(t1) - Interval(t)) / 2.0;
@@ -86,19 +103,23 @@ public:
     }
 private:
     
-#line 2044 "lit/taylormodel.nw"
+#line 2099 "lit/taylormodel.nw"
 TMVector picard(const TMVector& xk, const TMVector& x, const TaylorModel& t, const Interval& rho) const;
 TMVector polynomial(const TMVector& xk, const TaylorModel& t, const Interval& rho) const;
 std::optional<Step> verify(const TMVector& xk, const TMVector& P, const TaylorModel& t,
                            const Interval& rho) const;
 double truncation_size(const TMVector& P) const;
-#line 2036 "lit/taylormodel.nw"
+std::optional<Variation> variation(const Step& s, const IVector& AR, double t, double t1) const;
+MatrixX<TaylorModel> jacobian_along(const Step& s, const IVector& D, double t, double t1) const;
+std::optional<Variation> variational_flow(const MatrixX<TaylorModel>& J, const IVector& AR, int vars,
+                                          double t, double t1) const;
+#line 2091 "lit/taylormodel.nw"
     Fn f_;
     TaylorModelIvpOptions o_;
 };
 
 template <class Fn> using TMoRiOTIntegrator = TaylorModelIntegrator<Fn>;
-#line 2056 "lit/taylormodel.nw"
+#line 2115 "lit/taylormodel.nw"
 template <class Fn>
 auto TaylorModelIntegrator<Fn>::picard(const TMVector& xk, const TMVector& x, const TaylorModel& t,
                                        const Interval& rho) const -> TMVector {
@@ -111,7 +132,7 @@ auto TaylorModelIntegrator<Fn>::picard(const TMVector& xk, const TMVector& x, co
     }
     return y;
 }
-#line 2071 "lit/taylormodel.nw"
+#line 2130 "lit/taylormodel.nw"
 template <class Fn>
 auto TaylorModelIntegrator<Fn>::polynomial(const TMVector& xk, const TaylorModel& t,
                                            const Interval& rho) const -> TMVector {
@@ -123,7 +144,7 @@ auto TaylorModelIntegrator<Fn>::polynomial(const TMVector& xk, const TaylorModel
     }
     return P;
 }
-#line 2085 "lit/taylormodel.nw"
+#line 2144 "lit/taylormodel.nw"
 template <class Fn>
 auto TaylorModelIntegrator<Fn>::verify(const TMVector& xk, const TMVector& P, const TaylorModel& t,
                                        const Interval& rho) const -> std::optional<Step> {
@@ -144,7 +165,7 @@ auto TaylorModelIntegrator<Fn>::verify(const TMVector& xk, const TMVector& P, co
         for (Eigen::Index i = 0; i < d; ++i) B(i) = (Z(i) - P(i)).range();
         if (interior(B, J)) {
             
-#line 2116 "lit/taylormodel.nw"
+#line 2175 "lit/taylormodel.nw"
 Step s{TMVector(d), IVector(d), TMVector(d)};
 const int tau = P(0).vars() - 1;
 for (Eigen::Index i = 0; i < d; ++i) {
@@ -153,13 +174,13 @@ for (Eigen::Index i = 0; i < d; ++i) {
     s.x_end(i) = substitute(s.over(i), tau, Interval(1.0));
 }
 return s;
-#line 2105 "lit/taylormodel.nw"
+#line 2164 "lit/taylormodel.nw"
         }
         J = inflate(hull(J, B), 0.5, 1e-15);
     }
     return std::nullopt;
 }
-#line 2131 "lit/taylormodel.nw"
+#line 2190 "lit/taylormodel.nw"
 template <class Fn>
 double TaylorModelIntegrator<Fn>::truncation_size(const TMVector& P) const {
     double e = 0.0;
@@ -173,7 +194,69 @@ double TaylorModelIntegrator<Fn>::truncation_size(const TMVector& P) const {
     }
     return e;
 }
-#line 2163 "lit/taylormodel.nw"
+#line 2536 "lit/taylormodel.nw"
+template <class Fn>
+auto TaylorModelIntegrator<Fn>::variation(const Step& s, const IVector& AR, double t, double t1) const
+    -> std::optional<Variation> {
+    const Eigen::Index d = s.over.size();
+    IVector D(d);
+    for (Eigen::Index i = 0; i < d; ++i) {
+        const double w = 3.0 * mag(AR(i)) + 1e-300;
+        D(i) = Interval(-w, w);
+    }
+    for (int attempt = 0; attempt < o_.picard_tries; ++attempt) {
+        const MatrixX<TaylorModel> J = jacobian_along(s, D, t, t1);
+        std::optional<Variation> v = variational_flow(J, AR, s.over(0).vars(), t, t1);
+        if (!v) return std::nullopt;
+        if (interior(v->deviation, D)) return v;
+        D = inflate(hull(D, v->deviation), 0.5, 1e-300);
+    }
+    return std::nullopt;
+}
+#line 2562 "lit/taylormodel.nw"
+template <class Fn>
+MatrixX<TaylorModel> TaylorModelIntegrator<Fn>::jacobian_along(const Step& s, const IVector& D, double t,
+                                                               double t1) const {
+    const int q = std::min(o_.jacobian_order, o_.order), vars = s.over(0).vars();
+    const Interval rho = (Interval(t1) - Interval(t)) / 2.0;
+    const TaylorModel time = (TaylorModel::variable(q, vars, vars - 1) + 1.0).scaled(rho).plus_constant(Interval(t));
+    TMVector X(s.over.size());
+    for (Eigen::Index i = 0; i < X.size(); ++i) X(i) = truncate(s.over(i), q).plus_constant(D(i));
+    const auto g = [&](const auto& v) {
+        using U = typename std::decay_t<decltype(v)>::Scalar;
+        return f_(v, U(time));
+    };
+    return value_and_jacobian(g, X).second;
+}
+#line 2587 "lit/taylormodel.nw"
+template <class Fn>
+auto TaylorModelIntegrator<Fn>::variational_flow(const MatrixX<TaylorModel>& J, const IVector& AR, int vars,
+                                                 double t, double t1) const -> std::optional<Variation> {
+    const Eigen::Index d = J.rows();
+    auto rhs = [&J, d](const TMVector& y, const TaylorModel&) {      // Y' = J Y, Y column-major
+        TMVector dy(d * d);
+        for (Eigen::Index j = 0; j < d; ++j)
+            for (Eigen::Index i = 0; i < d; ++i) {
+                TaylorModel acc(0.0);
+                for (Eigen::Index k = 0; k < d; ++k) acc += J(i, k) * y(k + d * j);
+                dy(i + d * j) = acc;
+            }
+        return dy;
+    };
+    TaylorModelIvpOptions o = o_;
+    o.order = std::min(o_.jacobian_order, o_.order);
+    const TaylorModelIntegrator<decltype(rhs)> inner(rhs, o);
+    TMVector Y0(d * d);
+    for (Eigen::Index j = 0; j < d; ++j)
+        for (Eigen::Index i = 0; i < d; ++i) Y0(i + d * j) = TaylorModel::constant(o.order, vars, Interval(i == j ? 1.0 : 0.0));
+    const auto y = inner.flow(Y0, t, t1);
+    if (!y) return std::nullopt;
+    IVector dev = IVector::Constant(d, Interval(0.0));
+    for (Eigen::Index i = 0; i < d; ++i)
+        for (Eigen::Index k = 0; k < d; ++k) dev(i) += y->range(i + d * k) * AR(k);
+    return Variation{y->x_end, dev};
+}
+#line 2222 "lit/taylormodel.nw"
 template <class Fn>
 IvpResult TaylorModelIntegrator<Fn>::integrate(const IVector& x0, double t0, double t_end,
                                                std::vector<std::string> names) const {
@@ -181,7 +264,7 @@ IvpResult TaylorModelIntegrator<Fn>::integrate(const IVector& x0, double t0, dou
     const auto cpu_start = thread_cpu_seconds();
     IvpResult res;
     
-#line 2183 "lit/taylormodel.nw"
+#line 2243 "lit/taylormodel.nw"
 if (names.empty())
     for (Eigen::Index i = 0; i < x0.size(); ++i) names.push_back("x" + std::to_string(i));
 if (static_cast<Eigen::Index>(names.size()) != x0.size())
@@ -190,9 +273,9 @@ if (static_cast<Eigen::Index>(names.size()) != x0.size())
 res.names = std::move(names);
 res.t0 = t0;
 res.initial = x0;
-#line 2170 "lit/taylormodel.nw"
+#line 2229 "lit/taylormodel.nw"
     
-#line 2150 "lit/taylormodel.nw"
+#line 2209 "lit/taylormodel.nw"
 std::vector<Eigen::Index> uncertain;
 for (Eigen::Index i = 0; i < x0.size(); ++i)
     if (width(x0(i)) > o_.thin * (1.0 + mag(x0(i)))) uncertain.push_back(i);
@@ -203,20 +286,31 @@ for (Eigen::Index i = 0; i < x0.size(); ++i) {
     xk(i) = it == uncertain.end() ? TaylorModel::constant(o_.order, vars, x0(i))
                                   : TaylorModel::variable(o_.order, vars, static_cast<int>(it - uncertain.begin()), x0(i));
 }
-#line 2171 "lit/taylormodel.nw"
+#line 2230 "lit/taylormodel.nw"
+    
+#line 2521 "lit/taylormodel.nw"
+const bool linear = o_.remainder != RemainderControl::Interval;
+Eigen::MatrixXd A = Eigen::MatrixXd::Identity(x0.size(), x0.size());
+IVector R(x0.size());
+for (Eigen::Index i = 0; i < x0.size(); ++i) {
+    R(i) = xk(i).remainder();
+    if (linear) xk(i) = TaylorModel::polynomial(o_.order, vars, xk(i).coefficients());
+}
+#line 2231 "lit/taylormodel.nw"
     double t = t0, h = o_.h_max;
     std::vector<double> accepted;
     while (t < t_end) {
         
-#line 2200 "lit/taylormodel.nw"
+#line 2260 "lit/taylormodel.nw"
 std::optional<Step> step;
+std::optional<Variation> var;
 double t1 = t;
 std::string last_error;
 for (;;) {
     t1 = (t_end - t <= h) ? t_end : t + h;
     try {
         
-#line 2225 "lit/taylormodel.nw"
+#line 2286 "lit/taylormodel.nw"
 Interval rho = (Interval(t1) - Interval(t)) / 2.0;
 TaylorModel time = (TaylorModel::variable(o_.order, vars, vars - 1) + 1.0).scaled(rho).plus_constant(Interval(t));
 TMVector P = polynomial(xk, time, rho);
@@ -228,8 +322,13 @@ if (e > o_.tolerance && t1 - t > o_.h_min) {
     time = (TaylorModel::variable(o_.order, vars, vars - 1) + 1.0).scaled(rho).plus_constant(Interval(t));
     P = polynomial(xk, time, rho);
 }
-step = verify(xk, P, time, rho);
-#line 2207 "lit/taylormodel.nw"
+std::optional<Step> verified = verify(xk, P, time, rho);
+if (verified && linear) {
+    var = variation(*verified, A.template cast<Interval>() * R, t, t1);
+    if (!var) verified.reset();
+}
+step = std::move(verified);            // only now: a throwing variation leaves no step behind
+#line 2268 "lit/taylormodel.nw"
     } catch (const std::exception& e) {
         last_error = e.what();
     }
@@ -243,19 +342,47 @@ if (!step) {
                   std::to_string(h) + (last_error.empty() ? "" : ": " + last_error);
     break;
 }
-#line 2269 "lit/taylormodel.nw"
-IVector box(x0.size());
-for (Eigen::Index i = 0; i < x0.size(); ++i) {
-    const Interval ldb = o_.ldb_enclosures ? bound_ldb(step->x_end(i), 4) : step->x_end(i).range();
-    const std::optional<Interval> both = intersect(ldb, step->range(i));
+#line 2335 "lit/taylormodel.nw"
+const Eigen::Index d = x0.size();
+IVector box(d), range(step->range), spread = IVector::Constant(d, Interval(0.0));
+if (linear) {
+    
+#line 2623 "lit/taylormodel.nw"
+const IVector AR = A.template cast<Interval>() * R;
+Eigen::MatrixXd Yc(d, d);
+IMatrix W(d, d);
+for (Eigen::Index i = 0; i < d; ++i)
+    for (Eigen::Index j = 0; j < d; ++j) {
+        const TaylorModel& y = var->end(i + d * j);
+        Yc(i, j) = y.constant_term();
+        W(i, j) = y.range() - Yc(i, j);
+    }
+IVector rest = W * AR;
+for (Eigen::Index i = 0; i < d; ++i) {
+    rest(i) += step->x_end(i).remainder();
+    step->x_end(i) = TaylorModel::polynomial(o_.order, vars, step->x_end(i).coefficients());
+}
+const IMatrix SA = Yc.template cast<Interval>() * A.template cast<Interval>();
+spread = SA * R + rest;
+const Basis basis = next_basis(o_.remainder == RemainderControl::QR ? SetRepresentation::QR
+                                                                    : SetRepresentation::Parallelepiped, mid(SA), R);
+R = (basis.inverse * SA) * R + basis.inverse * rest;
+A = basis.A;
+#line 2339 "lit/taylormodel.nw"
+    range += var->deviation;
+}
+for (Eigen::Index i = 0; i < d; ++i) {
+    const Interval ldb = (o_.ldb_enclosures ? bound_ldb(step->x_end(i), 4) : step->x_end(i).range()) + spread(i);
+    const std::optional<Interval> both = intersect(ldb, range(i));
     box(i) = both ? *both : ldb;
 }
-res.steps.push_back(IvpStep{t, t1, box, step->range, inside_step(step->over, step->range, t, t1)});
+const IVector inside_spread = linear ? var->deviation : IVector::Constant(d, Interval(0.0));
+res.steps.push_back(IvpStep{t, t1, box, range, inside_step(step->over, range, inside_spread, t, t1)});
 accepted.push_back(t1 - t);
 xk = step->x_end;
 t = t1;
 h = std::min(2.0 * (t1 - t0 > 0 ? accepted.back() : h), o_.h_max);
-#line 2287 "lit/taylormodel.nw"
+#line 2359 "lit/taylormodel.nw"
 if (max_width(box) > o_.max_width) {
     res.status = IvpStatus::WidthLimit;
     res.message = "width " + std::to_string(max_width(box)) + " at t = " + std::to_string(t);
@@ -273,13 +400,13 @@ if (static_cast<int>(accepted.size()) > o_.stall_steps) {
         break;
     }
 }
-#line 2175 "lit/taylormodel.nw"
+#line 2235 "lit/taylormodel.nw"
     }
     res.t_reached = t;
     res.cpu_seconds = thread_cpu_seconds() - cpu_start;
     return res;
 }
-#line 2316 "lit/taylormodel.nw"
+#line 2663 "lit/taylormodel.nw"
 template <class Fn>
 SplitResult integrate_split_tm(const Fn& f, const IVector& x0, double t0, double t_end,
                                TaylorModelIvpOptions options, int max_pieces,
@@ -289,5 +416,5 @@ SplitResult integrate_split_tm(const Fn& f, const IVector& x0, double t0, double
     };
     return split_and_integrate(run, x0, t_end, max_pieces);
 }
-#line 2360 "lit/taylormodel.nw"
+#line 2710 "lit/taylormodel.nw"
 }  // namespace verimob
