@@ -1,5 +1,5 @@
 // Tangled from lit/interval.nw by notangle; do not edit: edit lit/interval.nw and run make tangle.
-#line 1885 "lit/interval.nw"
+#line 1889 "lit/interval.nw"
 // make bench: the cost of one interval operation, MXCSR rounding object vs fesetround.
 #include <chrono>
 #include <cstdio>
@@ -10,21 +10,24 @@ namespace bil = boost::numeric::interval_lib;
 using StdInterval = boost::numeric::interval<
     double, bil::policies<bil::save_state<bil::rounded_arith_std<double>>, bil::checking_base<double>>>;
 
-#line 1911 "lit/interval.nw"
-template <class Body> double ns_per_op(long ops, Body body) {
-    const auto t0 = std::chrono::steady_clock::now();
-    body();
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    return s / static_cast<double>(ops) * 1e9;
+#line 1915 "lit/interval.nw"
+template <class Body> double ns_per_op(long ops, Body body) {     // best of five runs
+    double best = HUGE_VAL;
+    for (int run = 0; run < 5; ++run) {
+        const auto t0 = std::chrono::steady_clock::now();
+        body();
+        best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+    return best / static_cast<double>(ops) * 1e9;
 }
 void report(const char* name, double ours, double theirs) {
     if (theirs > 0.0) std::printf("%-22s %10.1f %10.1f %8.1f\n", name, ours, theirs, theirs / ours);
     else std::printf("%-22s %10.1f %10s %8s\n", name, ours, "-", "-");
 }
 volatile double seed_a = 1.0, seed_b = 0.999;
-#line 1925 "lit/interval.nw"
+#line 1932 "lit/interval.nw"
 template <class I> double chain(int op) {
-    const long n = 4'000'000;
+    const long n = 1'000'000;
     const double sa = seed_b, sb = seed_b;                 // a and b thin, near each other
     I a(sa, sa + 1e-15), b(sb, sb + 1e-15), c(0.5);
     const double t = ns_per_op(n, [&] {
@@ -85,7 +88,7 @@ double sine() {
     return t;
 }
 
-#line 1898 "lit/interval.nw"
+#line 1902 "lit/interval.nw"
 int main() {
     std::printf("interval operations, ns per operation (MXCSR object vs Boost fesetround policy):\n");
     std::printf("%-22s %10s %10s %8s\n", "kernel", "ours", "fesetround", "ratio");

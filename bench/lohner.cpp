@@ -1,5 +1,5 @@
 // Tangled from lit/lohner.nw by notangle; do not edit: edit lit/lohner.nw and run make tangle.
-#line 1711 "lit/lohner.nw"
+#line 1714 "lit/lohner.nw"
 // make bench: the Lohner solver on the paper's double pendulum, against the peers' figures.
 #include <cstdio>
 #include "verimob/lohner.hpp"
@@ -10,28 +10,42 @@ static IVector initial_box() {
     return paper_initial_box();             // models/double_pendulum.hpp
 }
 
-template <class Fn> static void row(const char* label, const Fn& f, int pieces) {
-    const LohnerIntegrator<Fn> s(f);
+template <class Fn> static void row(const char* label, const Fn& f, LohnerOptions o = {}) {
+    const LohnerIntegrator<Fn> s(f, o);
     const IvpResult full = s.integrate(initial_box(), 0.0, 2.0);
     double cpu = HUGE_VAL;                        // best of three runs over [0, 0.4]
     for (int k = 0; k < 3; ++k) cpu = std::min(cpu, s.integrate(initial_box(), 0.0, 0.4).cpu_seconds);
-    std::printf("%-28s break-down %.3f s (%s), CPU [0,0.4] %.4f s, %zu steps\n", label, full.t_reached,
+    std::printf("%-34s break-down %.3f s (%s), CPU [0,0.4] %.4f s, %zu steps\n", label, full.t_reached,
                 to_string(full.status), cpu, full.steps.size());
-    if (pieces > 1) {
-        const SplitResult uni = integrate_split(f, initial_box(), 0.0, 2.0, LohnerOptions{}, pieces, pieces);
-        std::printf("%-28s %d uniform pieces: break-down %.3f s, wall %.2f s (2 threads)\n", label,
-                    pieces, uni.t_reached, uni.wall_seconds);
-        const SplitResult ada = integrate_split(f, initial_box(), 0.0, 2.0, LohnerOptions{}, 2 * pieces, pieces / 4);
-        std::printf("%-28s adaptive from %d to %zu pieces: break-down %.3f s, wall %.2f s\n", label,
-                    pieces / 4, ada.pieces.size(), ada.t_reached, ada.wall_seconds);
-    }
+}
+template <class Fn> static void split(const char* label, const Fn& f, int pieces, int initial) {
+    const SplitResult r = integrate_split(f, initial_box(), 0.0, 2.0, LohnerOptions{}, pieces, initial);
+    if (initial == pieces)
+        std::printf("%-34s %d uniform pieces: break-down %.3f s, wall %.2f s (2 threads)\n", label, pieces,
+                    r.t_reached, r.wall_seconds);
+    else
+        std::printf("%-34s adaptive from %d to %zu pieces: break-down %.3f s, wall %.2f s\n", label, initial,
+                    r.pieces.size(), r.t_reached, r.wall_seconds);
 }
 
 int main() {
     std::printf("peers on this machine (explicit formula, det = M11 M22 - M12^2):\n"
                 "  CAPD C0 doubleton order 20: break-down 0.544 s, ~0.020 s for [0,0.4]; 64 pieces: 1.28 s in 23.5 s\n"
                 "  kv odelong: 0.412 s (~1.5 s); kv odelong_maffine: 0.558 s (~3.6 s); paper TMoAWA: 0.420 s (5 s)\n");
-    row("formula, expanded det", DoublePendulumFormula{DoublePendulumParams{}, DeterminantForm::Expanded}, 1);
-    row("formula, factored det", DoublePendulumFormula{}, 64);
-    row("transmission elements", ModelFamily<DoublePendulum, DoublePendulumParams>{}, 64);
+    const DoublePendulumFormula formula;
+    const ModelFamily<DoublePendulum, DoublePendulumParams> elements;
+    LohnerOptions whole, classic;
+    whole.jacobian_pieces = classic.jacobian_pieces = 1;
+    classic.doubleton_errors = SetRepresentation::QR;
+    row("formula, expanded det", DoublePendulumFormula{DoublePendulumParams{}, DeterminantForm::Expanded});
+    row("formula, factored det", formula);
+    row("formula, one Jacobian box", formula, whole);
+    row("formula, QR errors, one box", formula, classic);
+    row("transmission elements", elements);
+    row("elements, one Jacobian box", elements, whole);
+    row("elements, QR errors, one box", elements, classic);
+    split("formula, factored det", formula, 64, 64);
+    split("transmission elements", elements, 64, 64);
+    split("transmission elements", elements, 80, 80);
+    split("formula, factored det", formula, 128, 16);
 }

@@ -1,5 +1,5 @@
 // Tangled from lit/interval.nw by notangle; do not edit: edit lit/interval.nw and run make tangle.
-#line 969 "lit/interval.nw"
+#line 973 "lit/interval.nw"
 // verimob/interval.hpp — verified interval arithmetic over double.
 #pragma once
 #include <algorithm>
@@ -21,7 +21,7 @@
 namespace verimob {
 
 namespace detail {
-#line 135 "lit/interval.nw"
+#line 137 "lit/interval.nw"
 #if defined(__x86_64__) && defined(__SSE2_MATH__)
 struct MxcsrRounding {
     using unprotected_rounding = MxcsrRounding;
@@ -37,7 +37,7 @@ struct MxcsrRounding {
     MxcsrRounding& operator=(const MxcsrRounding&) = delete;
     void init() noexcept {}
     
-#line 171 "lit/interval.nw"
+#line 173 "lit/interval.nw"
 static constexpr unsigned kNearest = 0x0000u, kDown = 0x2000u, kUp = 0x4000u;
 static constexpr unsigned kFlush = 0x8000u | 0x0040u;            // FTZ, DAZ
 static constexpr unsigned kClear = 0x6000u | kFlush;               // and RC
@@ -57,9 +57,9 @@ static double done(double r) noexcept {
     asm volatile("" : "+x"(r));
     return r;
 }
-#line 150 "lit/interval.nw"
+#line 152 "lit/interval.nw"
     
-#line 197 "lit/interval.nw"
+#line 199 "lit/interval.nw"
 double add_down(double x, double y) noexcept { mode(kDown, x, y); return done(x + y); }
 double add_up(double x, double y) noexcept { mode(kUp, x, y); return done(x + y); }
 double sub_down(double x, double y) noexcept { mode(kDown, x, y); return done(x - y); }
@@ -73,7 +73,7 @@ double sqrt_down(double x) noexcept { mode(kDown, x); return done(std::sqrt(x));
 double sqrt_up(double x) noexcept { mode(kUp, x); return done(std::sqrt(x)); }
 double int_down(double x) noexcept { return std::floor(x); }
 double int_up(double x) noexcept { return std::ceil(x); }
-#line 239 "lit/interval.nw"
+#line 243 "lit/interval.nw"
 // [a0 + min{ac, ad, bc, bd}, b0 + max{...}], the lower bound rounded down, the upper up
 std::pair<double, double> endpoint_products(double a, double b, double c, double d, double a0,
                                             double b0) const noexcept {
@@ -83,7 +83,7 @@ std::pair<double, double> endpoint_products(double a, double b, double c, double
     const double hi = done(b0 + std::max(std::max(a * c, a * d), std::max(b * c, b * d)));
     return {lo, hi};
 }
-#line 211 "lit/interval.nw"
+#line 213 "lit/interval.nw"
 template <class U> double conv_down(const U& v) noexcept { return exact_double(v); }
 template <class U> double conv_up(const U& v) noexcept { return exact_double(v); }
 template <class U> static double exact_double(const U& v) noexcept {
@@ -92,7 +92,7 @@ template <class U> static double exact_double(const U& v) noexcept {
                   "MxcsrRounding converts only types whose values are doubles");
     return static_cast<double>(v);
 }
-#line 151 "lit/interval.nw"
+#line 153 "lit/interval.nw"
 private:
     unsigned saved_;
 };
@@ -101,11 +101,11 @@ using Rounding = MxcsrRounding;
 using Rounding = boost::numeric::interval_lib::save_state<
     boost::numeric::interval_lib::rounded_arith_std<double>>;
 #endif
-#line 256 "lit/interval.nw"
+#line 260 "lit/interval.nw"
 using BoostInterval = boost::numeric::interval<
     double, boost::numeric::interval_lib::policies<
                 Rounding, boost::numeric::interval_lib::checking_base<double>>>;
-#line 265 "lit/interval.nw"
+#line 269 "lit/interval.nw"
 inline BoostInterval endpoint_product(const BoostInterval& x, const BoostInterval& y,
                                       const BoostInterval& acc = BoostInterval(0.0)) noexcept {
 #if defined(__x86_64__) && defined(__SSE2_MATH__)
@@ -117,7 +117,7 @@ inline BoostInterval endpoint_product(const BoostInterval& x, const BoostInterva
     return acc + x * y;
 #endif
 }
-#line 314 "lit/interval.nw"
+#line 318 "lit/interval.nw"
 using MpfrFunction = int (*)(mpfr_ptr, mpfr_srcptr, mpfr_rnd_t);
 
 struct MpfrScratch {                 // two 53-bit registers per thread
@@ -140,19 +140,19 @@ inline double directed_mpfr(MpfrFunction f, double x, mpfr_rnd_t rnd) {
     f(s.res, s.arg, rnd);
     return mpfr_get_d(s.res, rnd);
 }
-#line 992 "lit/interval.nw"
+#line 996 "lit/interval.nw"
 }  // namespace detail
 using detail::BoostInterval;
 
-#line 353 "lit/interval.nw"
+#line 357 "lit/interval.nw"
 class IntervalError : public std::domain_error {
 public:
     using std::domain_error::domain_error;
 };
 
-#line 997 "lit/interval.nw"
+#line 1001 "lit/interval.nw"
 class Interval {
-#line 368 "lit/interval.nw"
+#line 372 "lit/interval.nw"
 public:
     Interval() noexcept : b_(0.0, 0.0) {}
     Interval(double x) : b_(x, x) {                       // NOLINT: exact
@@ -168,7 +168,7 @@ public:
     double lower() const noexcept { return b_.lower(); }
     double upper() const noexcept { return b_.upper(); }
     const BoostInterval& boost() const noexcept { return b_; }
-#line 389 "lit/interval.nw"
+#line 393 "lit/interval.nw"
 private:
     struct Unchecked {};
     Interval(const BoostInterval& b, Unchecked) noexcept : b_(b) {}
@@ -184,7 +184,7 @@ private:
                                 std::to_string(hi) + "] contains no real number");
     }
     BoostInterval b_;
-#line 417 "lit/interval.nw"
+#line 421 "lit/interval.nw"
 public:
     // For results that are valid by construction (Boost's negation, sqrt, abs).
     static Interval unchecked(const BoostInterval& b) noexcept { return Interval(b, Unchecked{}); }
@@ -192,10 +192,10 @@ public:
     Interval& operator-=(const Interval& y);
     Interval& operator*=(const Interval& y);
     Interval& operator/=(const Interval& y);
-#line 999 "lit/interval.nw"
+#line 1003 "lit/interval.nw"
 };
 
-#line 427 "lit/interval.nw"
+#line 431 "lit/interval.nw"
 inline std::string describe(const Interval& x);   // "[lo, hi]", rounded outward
 
 inline bool is_bounded(const Interval& x) noexcept {
@@ -218,7 +218,7 @@ inline Interval checked_result(const BoostInterval& r, const char* op, const Int
         return Interval::unchecked(r);
     return checked_result_slow(r, op, x, y);
 }
-#line 458 "lit/interval.nw"
+#line 462 "lit/interval.nw"
 inline Interval operator+(const Interval& x, const Interval& y) {
     return checked_result(x.boost() + y.boost(), "+", x, y);
 }
@@ -241,7 +241,7 @@ inline Interval& Interval::operator+=(const Interval& y) { return *this = *this 
 inline Interval& Interval::operator-=(const Interval& y) { return *this = *this - y; }
 inline Interval& Interval::operator*=(const Interval& y) { return *this = *this * y; }
 inline Interval& Interval::operator/=(const Interval& y) { return *this = *this / y; }
-#line 487 "lit/interval.nw"
+#line 491 "lit/interval.nw"
 inline void add_product(Interval& acc, const Interval& x, const Interval& y) {
     if (is_bounded(acc) && is_bounded(x) && is_bounded(y)) [[likely]] {
         const BoostInterval r = detail::endpoint_product(x.boost(), y.boost(), acc.boost());
@@ -252,7 +252,7 @@ inline void add_product(Interval& acc, const Interval& x, const Interval& y) {
     }
     acc += x * y;                                 // names the operands if it fails
 }
-#line 565 "lit/interval.nw"
+#line 569 "lit/interval.nw"
 inline Interval operator+(const Interval& x, double y) { return x + Interval(y); }
 inline Interval operator+(double x, const Interval& y) { return Interval(x) + y; }
 inline Interval operator-(const Interval& x, double y) { return x - Interval(y); }
@@ -262,7 +262,7 @@ inline Interval operator*(double x, const Interval& y) { return Interval(x) * y;
 inline Interval operator/(const Interval& x, double y) { return x / Interval(y); }
 inline Interval operator/(double x, const Interval& y) { return Interval(x) / y; }
 inline Interval operator+(const Interval& x) { return x; }
-#line 581 "lit/interval.nw"
+#line 585 "lit/interval.nw"
 inline bool operator==(const Interval& x, const Interval& y) noexcept {
     return x.lower() == y.lower() && x.upper() == y.upper();
 }
@@ -274,7 +274,7 @@ inline bool possibly_less(const Interval& x, const Interval& y) noexcept {
 }
 inline bool certainly_positive(const Interval& x) noexcept { return x.lower() > 0.0; }
 inline bool certainly_negative(const Interval& x) noexcept { return x.upper() < 0.0; }
-#line 519 "lit/interval.nw"
+#line 523 "lit/interval.nw"
 #if defined(__x86_64__) && defined(__SSE2_MATH__)
 class UpwardScope {
 public:
@@ -287,7 +287,7 @@ public:
     UpwardScope(const UpwardScope&) = delete;
     UpwardScope& operator=(const UpwardScope&) = delete;
     
-#line 542 "lit/interval.nw"
+#line 546 "lit/interval.nw"
 void fma(Interval& acc, const Interval& x, const Interval& y) const {   // acc += x y
     double a = x.lower(), b = x.upper(), c = y.lower(), d = y.upper(), nl = -acc.lower(),
            u = acc.upper();
@@ -305,7 +305,7 @@ void fma(Interval& acc, const Interval& x, const Interval& y) const {   // acc +
     }
     acc += x * y;                                 // checked, in its own rounding object
 }
-#line 531 "lit/interval.nw"
+#line 535 "lit/interval.nw"
 private:
     unsigned saved_;
 };
@@ -314,7 +314,7 @@ struct UpwardScope {
     void fma(Interval& acc, const Interval& x, const Interval& y) const { add_product(acc, x, y); }
 };
 #endif
-#line 606 "lit/interval.nw"
+#line 610 "lit/interval.nw"
 inline double mid(const Interval& x) {
     if (!is_bounded(x))
         throw IntervalError("verimob::mid: unbounded interval " + describe(x));
@@ -333,7 +333,7 @@ inline double mig(const Interval& x) noexcept {
     if (x.lower() <= 0.0 && x.upper() >= 0.0) return 0.0;
     return std::min(std::fabs(x.lower()), std::fabs(x.upper()));
 }
-#line 632 "lit/interval.nw"
+#line 636 "lit/interval.nw"
 inline Interval hull(const Interval& x, const Interval& y) {
     return Interval(std::min(x.lower(), y.lower()), std::max(x.upper(), y.upper()));
 }
@@ -355,9 +355,9 @@ inline std::pair<Interval, Interval> bisect(const Interval& x) {
     return {Interval(x.lower(), m), Interval(m, x.upper())};
 }
 
-#line 1007 "lit/interval.nw"
+#line 1011 "lit/interval.nw"
 namespace detail {
-#line 863 "lit/interval.nw"
+#line 867 "lit/interval.nw"
 // Parses a number starting at s[pos] (after blanks), rounding in direction rnd; advances pos.
 inline double parse_decimal(const std::string& s, std::size_t& pos, mpfr_rnd_t rnd) {
     MpfrScratch& m = mpfr_scratch();
@@ -371,7 +371,7 @@ inline double parse_decimal(const std::string& s, std::size_t& pos, mpfr_rnd_t r
     pos += static_cast<std::size_t>(end - begin);
     return mpfr_get_d(m.res, rnd);
 }
-#line 934 "lit/interval.nw"
+#line 938 "lit/interval.nw"
 inline std::string format_bound(double x, int digits, bool up) {
     if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
     MpfrScratch& m = mpfr_scratch();
@@ -380,9 +380,9 @@ inline std::string format_bound(double x, int digits, bool up) {
     mpfr_snprintf(buf, sizeof buf, up ? "%.*RUe" : "%.*RDe", digits - 1, m.arg);
     return buf;
 }
-#line 1010 "lit/interval.nw"
+#line 1014 "lit/interval.nw"
 }  // namespace detail
-#line 945 "lit/interval.nw"
+#line 949 "lit/interval.nw"
 inline std::string to_string(const Interval& x, int digits = 17) {
     digits = std::clamp(digits, 1, 40);
     return "[" + detail::format_bound(x.lower(), digits, false) + ", " +
@@ -393,7 +393,7 @@ inline std::ostream& operator<<(std::ostream& os, const Interval& x) {
     const auto p = os.precision();
     return os << to_string(x, p > 0 && p != 6 ? static_cast<int>(p) : 17);
 }
-#line 879 "lit/interval.nw"
+#line 883 "lit/interval.nw"
 inline Interval::Interval(std::string_view text) : b_(0.0, 0.0) {
     const std::string s(text);
     std::size_t pos = 0;
@@ -427,15 +427,15 @@ inline Interval::Interval(std::string_view text) : b_(0.0, 0.0) {
     check_bounds(lo, hi);
     b_ = BoostInterval(lo, hi, true);
 }
-#line 919 "lit/interval.nw"
+#line 923 "lit/interval.nw"
 inline namespace literals {
 inline Interval operator""_iv(const char* digits) { return Interval(std::string_view(digits)); }
 }
 
-#line 1015 "lit/interval.nw"
+#line 1019 "lit/interval.nw"
 inline Interval pi_interval();
 namespace detail {
-#line 674 "lit/interval.nw"
+#line 678 "lit/interval.nw"
 inline Interval increasing(MpfrFunction f, const Interval& x) {
     return Interval(directed_mpfr(f, x.lower(), MPFR_RNDD), directed_mpfr(f, x.upper(), MPFR_RNDU));
 }
@@ -452,16 +452,16 @@ inline Interval checked_overflow(const Interval& r, const char* fn, const Interv
         throw IntervalError(std::string("verimob::") + fn + ": overflow for argument " + describe(x));
     return r;
 }
-#line 787 "lit/interval.nw"
+#line 791 "lit/interval.nw"
 // true if [x] may contain c + k*period for some integer k (never a false "no")
 inline bool may_contain_grid_point(const Interval& x, const Interval& c, const Interval& period) {
     const double k_lo = std::ceil(((Interval(x.lower()) - c) / period).lower());
     const double k_hi = std::floor(((Interval(x.upper()) - c) / period).upper());
     return k_lo <= k_hi;
 }
-#line 1019 "lit/interval.nw"
+#line 1023 "lit/interval.nw"
 }  // namespace detail
-#line 693 "lit/interval.nw"
+#line 697 "lit/interval.nw"
 inline Interval exp(const Interval& x) {
     return detail::checked_overflow(detail::increasing(mpfr_exp, x), "exp", x);
 }
@@ -478,7 +478,7 @@ inline Interval acos(const Interval& x) {
     detail::require_domain(x.lower() >= -1.0 && x.upper() <= 1.0, "acos", x, "[-1, 1]");
     return detail::decreasing(mpfr_acos, x);
 }
-#line 721 "lit/interval.nw"
+#line 725 "lit/interval.nw"
 inline Interval sqrt(const Interval& x) {
     detail::require_domain(x.lower() >= 0.0, "sqrt", x, "[0, inf)");
     return Interval::unchecked(boost::numeric::sqrt(x.boost()));
@@ -493,7 +493,7 @@ inline Interval pow(const Interval& x, int n) {
     if (n < 0) return 1.0 / pow(x, -n);
     return checked_result(boost::numeric::pow(x.boost(), n), "^", x, Interval(double(n)));
 }
-#line 747 "lit/interval.nw"
+#line 751 "lit/interval.nw"
 inline Interval pow(const Interval& x, const Interval& y) {
     detail::require_domain(x.lower() > 0.0 || (x.lower() == 0.0 && y.lower() > 0.0), "pow", x,
                            "(0, inf), or [0, inf) for a positive exponent");
@@ -511,7 +511,7 @@ inline Interval pow(const Interval& x, const Interval& y) {
 }
 // Without this overload pow(x, 2.5) would convert 2.5 to the int 2 and pick pow(x, int).
 inline Interval pow(const Interval& x, double y) { return pow(x, Interval(y)); }
-#line 796 "lit/interval.nw"
+#line 800 "lit/interval.nw"
 inline Interval sin(const Interval& x) {
     const Interval p = pi_interval(), two_pi = 2.0 * p, half_pi = 0.5 * p;
     if (!is_bounded(x) || !certainly_less(Interval(width(x)), two_pi)) return Interval(-1.0, 1.0);
@@ -534,14 +534,14 @@ inline Interval cos(const Interval& x) {
     if (detail::may_contain_grid_point(x, p, two_pi)) lo = -1.0;
     return Interval(std::max(lo, -1.0), std::min(hi, 1.0));
 }
-#line 825 "lit/interval.nw"
+#line 829 "lit/interval.nw"
 inline Interval tan(const Interval& x) {
     const Interval p = pi_interval();
     if (!is_bounded(x) || detail::may_contain_grid_point(x, 0.5 * p, p))
         throw IntervalError("verimob::tan: argument " + describe(x) + " may contain a pole pi/2 + k pi");
     return detail::increasing(mpfr_tan, x);
 }
-#line 837 "lit/interval.nw"
+#line 841 "lit/interval.nw"
 inline Interval pi_interval() {
     static const Interval p = [] {
         mpfr_t x; mpfr_init2(x, 53);
@@ -552,7 +552,7 @@ inline Interval pi_interval() {
     }();
     return p;
 }
-#line 1219 "lit/interval.nw"
+#line 1223 "lit/interval.nw"
 template <> struct Constants<Interval> {
     static Interval decimal(std::string_view text) { return Interval(text); }
     static Interval pi() { return pi_interval(); }
@@ -560,5 +560,5 @@ template <> struct Constants<Interval> {
 static_assert(Scalar<double>);
 static_assert(Scalar<Interval>);
 
-#line 1027 "lit/interval.nw"
+#line 1031 "lit/interval.nw"
 }  // namespace verimob
