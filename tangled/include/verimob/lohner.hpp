@@ -1,5 +1,5 @@
 // Tangled from lit/lohner.nw by notangle; do not edit: edit lit/lohner.nw and run make tangle.
-#line 987 "lit/lohner.nw"
+#line 995 "lit/lohner.nw"
 // verimob/lohner.hpp — verified IVP solver: interval Taylor series, Lohner's QR method.
 #pragma once
 #include <algorithm>
@@ -23,7 +23,7 @@
 #include "verimob/linalg.hpp"
 
 namespace verimob {
-#line 979 "lit/lohner.nw"
+#line 987 "lit/lohner.nw"
 inline double thread_cpu_seconds() {
     timespec ts{};
     clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
@@ -464,11 +464,11 @@ double LohnerIntegrator<Fn>::predict_step(const std::vector<IVector>& c) const {
     }
     return std::max(0.9 * h, o_.h_min);
 }
-#line 810 "lit/lohner.nw"
+#line 813 "lit/lohner.nw"
 template <class Fn>
 void LohnerIntegrator<Fn>::refine_on_pieces(const State& s, TaylorJacobians<Interval>& bj) const {
     
-#line 837 "lit/lohner.nw"
+#line 845 "lit/lohner.nw"
 Eigen::Index k = 0;
 double longest = 0.0;
 for (Eigen::Index j = 0; j < s.r0.size(); ++j) {
@@ -476,7 +476,7 @@ for (Eigen::Index j = 0; j < s.r0.size(); ++j) {
     if (l > longest) { longest = l; k = j; }
 }
 if (longest == 0.0) return;                      // a point initial value: nothing to cut
-#line 813 "lit/lohner.nw"
+#line 816 "lit/lohner.nw"
     const int q = std::min(o_.piece_order, o_.order - 1), N = o_.jacobian_pieces;
     const IVector errors = s.A.template cast<Interval>() * s.r;
     const double lo = s.r0(k).lower(), hi = s.r0(k).upper();
@@ -487,7 +487,12 @@ if (longest == 0.0) return;                      // a point initial value: nothi
         r0l(k) = Interval(cut(l), cut(l + 1));
         const IVector piece = intersect_or_first(
             s.box, IVector(s.m.template cast<Interval>() + s.C.template cast<Interval>() * r0l + errors));
-        const TaylorJacobians<Interval> pj = taylor_coefficient_jacobians(f_, piece, Interval(s.t), q);
+        TaylorJacobians<Interval> pj;
+        try {
+            pj = taylor_coefficient_jacobians(f_, piece, Interval(s.t), q);
+        } catch (const std::exception&) {          // e.g. another preconditioner, another pivot:
+            return;                                // the Jacobians over the whole box stand
+        }
         for (int i = 0; i <= q; ++i) {
             const IMatrix& J = pj.jac[static_cast<std::size_t>(i)];
             if (l == 0) hulls.push_back(J);
@@ -498,7 +503,7 @@ if (longest == 0.0) return;                      // a point initial value: nothi
         bj.jac[static_cast<std::size_t>(i)] = intersect_or_first(bj.jac[static_cast<std::size_t>(i)],
                                                                  hulls[static_cast<std::size_t>(i)]);
 }
-#line 862 "lit/lohner.nw"
+#line 870 "lit/lohner.nw"
 struct SplitResult {
     std::vector<IVector> initial_pieces;
     std::vector<IvpResult> pieces;
@@ -512,14 +517,14 @@ struct SplitResult {
         return h;
     }
 };
-#line 883 "lit/lohner.nw"
+#line 891 "lit/lohner.nw"
 template <class Run>
 SplitResult split_and_integrate(const Run& run, const IVector& x0, double t_end, int max_pieces,
                                 int initial_pieces = 1) {
     const auto wall_start = std::chrono::steady_clock::now();
     SplitResult out;
     
-#line 916 "lit/lohner.nw"
+#line 924 "lit/lohner.nw"
 Eigen::Index wide = 0;
 for (Eigen::Index i = 1; i < x0.size(); ++i)
     if (width(x0(i)) > width(x0(wide))) wide = i;
@@ -537,20 +542,20 @@ out.pieces.resize(out.initial_pieces.size());
     for (std::size_t j = 0; j < out.pieces.size(); j += 2) out.pieces[j] = run(out.initial_pieces[j]);
     second.join();
 }
-#line 889 "lit/lohner.nw"
+#line 897 "lit/lohner.nw"
     for (;;) {
         
-#line 939 "lit/lohner.nw"
+#line 947 "lit/lohner.nw"
 std::size_t worst = 0;
 double first_end = HUGE_VAL;
 for (std::size_t i = 0; i < out.pieces.size(); ++i) {
     const double te = out.pieces[i].completed() ? t_end : out.pieces[i].t_reached;
     if (te < first_end) { first_end = te; worst = i; }
 }
-#line 891 "lit/lohner.nw"
+#line 899 "lit/lohner.nw"
         if (first_end >= t_end || static_cast<int>(out.pieces.size()) >= max_pieces) break;
         
-#line 948 "lit/lohner.nw"
+#line 956 "lit/lohner.nw"
 const IVector box = out.initial_pieces[worst];
 Eigen::Index k = 0;
 for (Eigen::Index i = 1; i < box.size(); ++i)
@@ -565,10 +570,10 @@ out.initial_pieces[worst] = left;
 out.pieces[worst] = std::move(left_result);
 out.initial_pieces.push_back(right);
 out.pieces.push_back(std::move(right_result));
-#line 893 "lit/lohner.nw"
+#line 901 "lit/lohner.nw"
     }
     
-#line 965 "lit/lohner.nw"
+#line 973 "lit/lohner.nw"
 out.t_reached = t_end;
 for (const IvpResult& r : out.pieces)
     if (!r.completed() && r.t_reached <= out.t_reached) {
@@ -576,7 +581,7 @@ for (const IvpResult& r : out.pieces)
         out.status = r.status;
         out.message = r.message;
     }
-#line 895 "lit/lohner.nw"
+#line 903 "lit/lohner.nw"
     out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     return out;
 }
@@ -590,5 +595,5 @@ SplitResult integrate_split(const Fn& f, const IVector& x0, double t0, double t_
     };
     return split_and_integrate(run, x0, t_end, max_pieces, initial_pieces);
 }
-#line 1028 "lit/lohner.nw"
+#line 1036 "lit/lohner.nw"
 }  // namespace verimob
