@@ -1,5 +1,5 @@
 // Tangled from lit/lohner.nw by notangle; do not edit: edit lit/lohner.nw and run make tangle.
-#line 1583 "lit/lohner.nw"
+#line 1579 "lit/lohner.nw"
 // The paper's Sec. 2.4: the double pendulum with an uncertain initial angle, Lohner's method.
 #include <cstdio>
 #include <fstream>
@@ -9,12 +9,12 @@
 using namespace verimob;
 
 namespace {
-#line 1614 "lit/lohner.nw"
+#line 1610 "lit/lohner.nw"
 IVector paper_initial_value() {
     return paper_initial_box();             // models/double_pendulum.hpp
 }
 const std::vector<std::string> names{"psi1", "psi2", "psi1d", "psi2d"};
-#line 1621 "lit/lohner.nw"
+#line 1617 "lit/lohner.nw"
 struct Row {
     std::string model;
     double breakdown, cpu_04;
@@ -28,16 +28,18 @@ Row run(const std::string& label, const std::string& csv, const Fn& f, LohnerOpt
     options.stop_at = {0.1, 0.2, 0.3, 0.4};     // step ends on the times of the width columns
     const LohnerIntegrator<Fn> solver(f, options);
     const IvpResult full = solver.integrate(paper_initial_value(), 0.0, 2.0, names);
-    const IvpResult part = solver.integrate(paper_initial_value(), 0.0, 0.4, names);
+    double cpu = HUGE_VAL;                      // best of three runs over [0, 0.4]
+    for (int k = 0; k < 3; ++k)
+        cpu = std::min(cpu, solver.integrate(paper_initial_value(), 0.0, 0.4, names).cpu_seconds);
     full.write_csv(csv);
-    Row row{label, full.t_reached, part.cpu_seconds, full.steps.size(), to_string(full.status), {}};
+    Row row{label, full.t_reached, cpu, full.steps.size(), to_string(full.status), {}};
     for (int i = 0; i < 4; ++i) {
         const double t = 0.1 * (i + 1);
         row.width[i] = t <= full.t_reached ? width(full.at(t)(0)) : HUGE_VAL;   // step-end enclosure
     }
     return row;
 }
-#line 1594 "lit/lohner.nw"
+#line 1590 "lit/lohner.nw"
 }  // namespace
 
 int main() {
@@ -54,7 +56,7 @@ int main() {
         run("elements, QR errors, one box", "awa_elements_classic.csv", elements, classic),
     };
     
-#line 1646 "lit/lohner.nw"
+#line 1644 "lit/lohner.nw"
 std::printf("%-24s %10s %10s %6s %10s %10s %10s %10s  %s\n", "Lohner (order 20)", "break-down",
             "CPU[0,.4]", "steps", "w(0.1)", "w(0.2)", "w(0.3)", "w(0.4)", "status");
 std::printf("%-24s %10.3f %10s %6s %10s %10s %10s %10s\n", "paper (SMARTMOBILE)", 0.420, "5 s", "-", "-",
@@ -72,5 +74,5 @@ for (const Row& r : rows) {
     }
     tex << " \\\\\n";
 }
-#line 1610 "lit/lohner.nw"
+#line 1606 "lit/lohner.nw"
 }

@@ -1,5 +1,5 @@
 // Tangled from lit/lohner.nw by notangle; do not edit: edit lit/lohner.nw and run make tangle.
-#line 995 "lit/lohner.nw"
+#line 991 "lit/lohner.nw"
 // verimob/lohner.hpp — verified IVP solver: interval Taylor series, Lohner's QR method.
 #pragma once
 #include <algorithm>
@@ -23,7 +23,7 @@
 #include "verimob/linalg.hpp"
 
 namespace verimob {
-#line 987 "lit/lohner.nw"
+#line 983 "lit/lohner.nw"
 inline double thread_cpu_seconds() {
     timespec ts{};
     clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
@@ -464,11 +464,11 @@ double LohnerIntegrator<Fn>::predict_step(const std::vector<IVector>& c) const {
     }
     return std::max(0.9 * h, o_.h_min);
 }
-#line 813 "lit/lohner.nw"
+#line 812 "lit/lohner.nw"
 template <class Fn>
 void LohnerIntegrator<Fn>::refine_on_pieces(const State& s, TaylorJacobians<Interval>& bj) const {
     
-#line 845 "lit/lohner.nw"
+#line 841 "lit/lohner.nw"
 Eigen::Index k = 0;
 double longest = 0.0;
 for (Eigen::Index j = 0; j < s.r0.size(); ++j) {
@@ -476,34 +476,31 @@ for (Eigen::Index j = 0; j < s.r0.size(); ++j) {
     if (l > longest) { longest = l; k = j; }
 }
 if (longest == 0.0) return;                      // a point initial value: nothing to cut
-#line 816 "lit/lohner.nw"
+#line 815 "lit/lohner.nw"
     const int q = std::min(o_.piece_order, o_.order - 1), N = o_.jacobian_pieces;
-    const IVector errors = s.A.template cast<Interval>() * s.r;
+    const IVector m = s.m.template cast<Interval>(), errors = s.A.template cast<Interval>() * s.r;
+    const IMatrix C = s.C.template cast<Interval>();
     const double lo = s.r0(k).lower(), hi = s.r0(k).upper();
-    auto cut = [&](int l) { return l == 0 ? lo : l == N ? hi : lo + (hi - lo) * l / N; };   // monotone in l
+    auto cut = [&](int l) { return l == 0 ? lo : l == N ? hi : lo + (hi - lo) * l / N; };  // monotone
+    auto at = [](auto& v, int i) -> auto& { return v[static_cast<std::size_t>(i)]; };
     std::vector<IMatrix> hulls;
     for (int l = 0; l < N; ++l) {
         IVector r0l = s.r0;
         r0l(k) = Interval(cut(l), cut(l + 1));
-        const IVector piece = intersect_or_first(
-            s.box, IVector(s.m.template cast<Interval>() + s.C.template cast<Interval>() * r0l + errors));
+        const IVector piece = intersect_or_first(s.box, IVector(m + C * r0l + errors));
         TaylorJacobians<Interval> pj;
         try {
             pj = taylor_coefficient_jacobians(f_, piece, Interval(s.t), q);
-        } catch (const std::exception&) {          // e.g. another preconditioner, another pivot:
-            return;                                // the Jacobians over the whole box stand
+        } catch (const std::exception&) {      // another preconditioner, another pivot:
+            return;                            // the Jacobians over the whole box stand
         }
-        for (int i = 0; i <= q; ++i) {
-            const IMatrix& J = pj.jac[static_cast<std::size_t>(i)];
-            if (l == 0) hulls.push_back(J);
-            else hulls[static_cast<std::size_t>(i)] = hull(hulls[static_cast<std::size_t>(i)], J);
-        }
+        for (int i = 0; i <= q; ++i)
+            if (l == 0) hulls.push_back(at(pj.jac, i));
+            else at(hulls, i) = hull(at(hulls, i), at(pj.jac, i));
     }
-    for (int i = 0; i <= q; ++i)
-        bj.jac[static_cast<std::size_t>(i)] = intersect_or_first(bj.jac[static_cast<std::size_t>(i)],
-                                                                 hulls[static_cast<std::size_t>(i)]);
+    for (int i = 0; i <= q; ++i) at(bj.jac, i) = intersect_or_first(at(bj.jac, i), at(hulls, i));
 }
-#line 870 "lit/lohner.nw"
+#line 866 "lit/lohner.nw"
 struct SplitResult {
     std::vector<IVector> initial_pieces;
     std::vector<IvpResult> pieces;
@@ -517,14 +514,14 @@ struct SplitResult {
         return h;
     }
 };
-#line 891 "lit/lohner.nw"
+#line 887 "lit/lohner.nw"
 template <class Run>
 SplitResult split_and_integrate(const Run& run, const IVector& x0, double t_end, int max_pieces,
                                 int initial_pieces = 1) {
     const auto wall_start = std::chrono::steady_clock::now();
     SplitResult out;
     
-#line 924 "lit/lohner.nw"
+#line 920 "lit/lohner.nw"
 Eigen::Index wide = 0;
 for (Eigen::Index i = 1; i < x0.size(); ++i)
     if (width(x0(i)) > width(x0(wide))) wide = i;
@@ -542,20 +539,20 @@ out.pieces.resize(out.initial_pieces.size());
     for (std::size_t j = 0; j < out.pieces.size(); j += 2) out.pieces[j] = run(out.initial_pieces[j]);
     second.join();
 }
-#line 897 "lit/lohner.nw"
+#line 893 "lit/lohner.nw"
     for (;;) {
         
-#line 947 "lit/lohner.nw"
+#line 943 "lit/lohner.nw"
 std::size_t worst = 0;
 double first_end = HUGE_VAL;
 for (std::size_t i = 0; i < out.pieces.size(); ++i) {
     const double te = out.pieces[i].completed() ? t_end : out.pieces[i].t_reached;
     if (te < first_end) { first_end = te; worst = i; }
 }
-#line 899 "lit/lohner.nw"
+#line 895 "lit/lohner.nw"
         if (first_end >= t_end || static_cast<int>(out.pieces.size()) >= max_pieces) break;
         
-#line 956 "lit/lohner.nw"
+#line 952 "lit/lohner.nw"
 const IVector box = out.initial_pieces[worst];
 Eigen::Index k = 0;
 for (Eigen::Index i = 1; i < box.size(); ++i)
@@ -570,10 +567,10 @@ out.initial_pieces[worst] = left;
 out.pieces[worst] = std::move(left_result);
 out.initial_pieces.push_back(right);
 out.pieces.push_back(std::move(right_result));
-#line 901 "lit/lohner.nw"
+#line 897 "lit/lohner.nw"
     }
     
-#line 973 "lit/lohner.nw"
+#line 969 "lit/lohner.nw"
 out.t_reached = t_end;
 for (const IvpResult& r : out.pieces)
     if (!r.completed() && r.t_reached <= out.t_reached) {
@@ -581,7 +578,7 @@ for (const IvpResult& r : out.pieces)
         out.status = r.status;
         out.message = r.message;
     }
-#line 903 "lit/lohner.nw"
+#line 899 "lit/lohner.nw"
     out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     return out;
 }
@@ -595,5 +592,5 @@ SplitResult integrate_split(const Fn& f, const IVector& x0, double t0, double t_
     };
     return split_and_integrate(run, x0, t_end, max_pieces, initial_pieces);
 }
-#line 1036 "lit/lohner.nw"
+#line 1032 "lit/lohner.nw"
 }  // namespace verimob
