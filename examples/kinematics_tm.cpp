@@ -1,16 +1,19 @@
 // Tangled from lit/taylormodel.nw by notangle; do not edit: edit lit/taylormodel.nw and run make tangle.
-#line 3087 "lit/taylormodel.nw"
+#line 3299 "lit/taylormodel.nw"
 // The analogue of the paper's Table 3: a length through transmission elements, intervals vs Taylor models.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <random>
+#include <utility>
+#include <vector>
 #include "verimob/mobile_names.hpp"
 #include "verimob/taylor_model.hpp"
 using namespace verimob;
 
 namespace {
-#line 3110 "lit/taylormodel.nw"
+#line 3328 "lit/taylormodel.nw"
 template <class T> T tip_distance(const T& L1, const T& L2, const T& p1, const T& p2) {
     TMoFrame<T> K0, K1, K2, K3, K4;
     TMoAngularVariable<T> psi1, psi2;
@@ -30,8 +33,16 @@ template <class T> T tip_distance(const T& L1, const T& L2, const T& p1, const T
     const Vector3<T> r = K4.r();
     return sqrt(r(0) * r(0) + r(1) * r(1) + r(2) * r(2));
 }
-#line 3138 "lit/taylormodel.nw"
-void row(const char* u_text, std::ofstream& tex) {
+#line 3448 "lit/taylormodel.nw"
+void bounder_row(const char* model, const TaylorModel& tm, double sampled, std::ofstream& out) {
+    const double w[3] = {width(bound_naive(tm)), width(bound_ldb(tm)), width(bound_qfb(tm))};
+    char line[512];
+    std::snprintf(line, sizeof line, "%s & %.4g & %.4g & %.4g & %.4g \\\\\n", model, sampled, w[0], w[1], w[2]);
+    std::printf("bounders: %s", line);
+    out << line;
+}
+#line 3356 "lit/taylormodel.nw"
+void row(const char* u_text, std::ofstream& tex, std::ofstream& bounders) {
     const Interval u(u_text), band = Interval(1.0) + Interval(-u.upper(), u.upper());
     const Interval pi = pi_interval();
     const Interval L = 1000.0 * band, P1 = 3.0 * pi / 4.0 * band, P2 = -11.0 * pi / 20.0 * band;
@@ -46,23 +57,74 @@ void row(const char* u_text, std::ofstream& tex) {
     const int n = 8, m = 4;
     const TaylorModel tm = tip_distance(TaylorModel::variable(n, m, 0, L), TaylorModel::variable(n, m, 1, L),
                                         TaylorModel::variable(n, m, 2, P1), TaylorModel::variable(n, m, 3, P2));
-    const Interval naive = bound_naive(tm), ldb = bound_ldb(tm);
-    std::printf("+-%-5.0f%% [%9.3f, %9.3f]  %24s %24s %24s\n", 100.0 * mid(u), lo, hi, to_string(iv, 7).c_str(),
-                to_string(naive, 7).c_str(), to_string(ldb, 7).c_str());
+    const Interval naive = bound_naive(tm), ldb = bound_ldb(tm), qfb = bound_qfb(tm);
+    std::printf("+-%-5.0f%% [%9.3f, %9.3f]  %24s %24s %24s %24s\n", 100.0 * mid(u), lo, hi, to_string(iv, 7).c_str(),
+                to_string(naive, 7).c_str(), to_string(ldb, 7).c_str(), to_string(qfb, 7).c_str());
     char line[512];
     auto down1 = [](double x) { return std::floor(10.0 * x) / 10.0; };      // outward to 0.1 mm
     auto up1 = [](double x) { return std::ceil(10.0 * x) / 10.0; };
-    std::snprintf(line, sizeof line, "$\\pm%.0f\\%%$ & [%.1f, %.1f] & [%.1f, %.1f] & [%.1f, %.1f] & [%.1f, %.1f] \\\\\n",
+    std::snprintf(line, sizeof line, "$\\pm%.0f\\%%$ & [%.1f, %.1f] & [%.1f, %.1f] & [%.1f, %.1f] & [%.1f, %.1f] & [%.1f, %.1f] \\\\\n",
                   100.0 * mid(u), lo, hi, down1(iv.lower()), up1(iv.upper()), down1(naive.lower()),
-                  up1(naive.upper()), down1(ldb.lower()), up1(ldb.upper()));
+                  up1(naive.upper()), down1(ldb.lower()), up1(ldb.upper()), down1(qfb.lower()), up1(qfb.upper()));
     tex << line;
+    std::snprintf(line, sizeof line, "tip distance, $\\pm%.0f\\%%$ & 4 & 8", 100.0 * mid(u));
+    bounder_row(line, tm, hi - lo, bounders);
 }
-#line 3099 "lit/taylormodel.nw"
+#line 3458 "lit/taylormodel.nw"
+TaylorModel random_polynomial(std::mt19937_64& rng, int order, int vars, bool convex, double radius) {
+    const TaylorSpace& s = TaylorSpace::get(order, vars);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    std::vector<double> c(s.size(), 0.0);
+    for (std::size_t k = 1; k < c.size(); ++k) {
+        c[k] = u(rng) * std::ldexp(1.0, -s.degree(k));
+        if (convex && s.degree(k) == 1) c[k] *= 0.2;
+        if (convex && s.degree(k) == 2 && s.all_even(k)) c[k] += 0.75;      // the squares x_i^2
+        c[k] = std::ldexp(c[k], s.degree(k) * std::ilogb(radius));           // P(radius x), exactly
+    }
+    return TaylorModel::polynomial(order, vars, c);
+}
+#line 3489 "lit/taylormodel.nw"
+double sampled_width(const TaylorModel& t) {
+    const TaylorSpace& s = t.space();
+    const int m = s.vars(), k = 40;
+    double lo = HUGE_VAL, hi = -HUGE_VAL;
+    std::vector<double> x(static_cast<std::size_t>(m));
+    for (long g = 0; g < std::lround(std::pow(k + 1, m)); ++g) {
+        long r = g;
+        for (double& xi : x) { xi = -1.0 + 2.0 * static_cast<double>(r % (k + 1)) / k; r /= k + 1; }
+        double v = 0.0;
+        for (std::size_t j = 0; j < s.size(); ++j) {
+            double term = t.coefficients()[j];
+            for (int i = 0; i < m; ++i) term *= std::pow(x[static_cast<std::size_t>(i)], s.exponent(j, i));
+            v += term;
+        }
+        lo = std::min(lo, v); hi = std::max(hi, v);
+    }
+    return hi - lo;
+}
+#line 3471 "lit/taylormodel.nw"
+void random_rows(std::ofstream& out) {
+    bounder_row("$x_1^2+x_2^2-0.1x_1$ & 2 & 2", TaylorModel::polynomial(2, 2, {0.0, -0.1, 0.0, 1.0, 0.0, 1.0}),
+                2.1 + 0.0025, out);
+    std::mt19937_64 rng(2026);
+    char name[128];
+    for (int kind = 0; kind <= 2; ++kind)                       // general, convex, convex on a quarter box
+        for (const auto& [order, vars] : {std::pair{6, 3}, std::pair{10, 2}})
+            for (int draw = 0; draw < 2; ++draw) {
+                const TaylorModel t = random_polynomial(rng, order, vars, kind > 0, kind == 2 ? 0.25 : 1.0);
+                std::snprintf(name, sizeof name, "%s & %d & %d",
+                              kind == 0 ? "general" : kind == 1 ? "convex-dominated" : "convex-dom., radius $1/4$",
+                              vars, order);
+                bounder_row(name, t, sampled_width(t), out);
+            }
+}
+#line 3316 "lit/taylormodel.nw"
 }  // namespace
 
 int main() {
-    std::ofstream tex("table.tex");
-    std::printf("%-8s %24s %24s %24s %24s\n", "uncert.", "sampled [mm]", "intervals [mm]",
-                "Taylor, naive [mm]", "Taylor, LDB [mm]");
-    for (const char* u : {"0.01", "0.1"}) row(u, tex);
+    std::ofstream tex("table.tex"), bounders("bounders.tex");
+    std::printf("%-8s %24s %24s %24s %24s %24s\n", "uncert.", "sampled [mm]", "intervals [mm]",
+                "Taylor, naive [mm]", "Taylor, LDB [mm]", "Taylor, QFB [mm]");
+    for (const char* u : {"0.01", "0.1"}) row(u, tex, bounders);
+    random_rows(bounders);
 }

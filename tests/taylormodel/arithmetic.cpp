@@ -1,5 +1,5 @@
 // Tangled from lit/taylormodel.nw by notangle; do not edit: edit lit/taylormodel.nw and run make tangle.
-#line 1890 "lit/taylormodel.nw"
+#line 2099 "lit/taylormodel.nw"
 #include <catch2/catch.hpp>
 #include <functional>
 #include <random>
@@ -10,7 +10,7 @@ using verimob::test::Big;
 using Catch::Matchers::Contains;
 
 namespace {
-#line 1472 "lit/taylormodel.nw"
+#line 1585 "lit/taylormodel.nw"
 Big big_polynomial(const TaylorModel& t, const std::vector<double>& x) {
     const TaylorSpace& s = t.space();
     Big sum(0.0);
@@ -28,7 +28,7 @@ bool encloses_at(const TaylorModel& t, const Big& f, const std::vector<double>& 
     const Big d = f - big_polynomial(t, x);
     return verimob::test::inside(d, t.remainder().lower(), t.remainder().upper());
 }
-#line 1500 "lit/taylormodel.nw"
+#line 1613 "lit/taylormodel.nw"
 struct Operand {
     TaylorModel tm;
     Big offset;                 // f = P + offset, offset in the remainder
@@ -56,7 +56,7 @@ std::vector<double> random_point(std::mt19937_64& rng, int vars) {
     if (u(rng) > 0.6) for (double& v : x) v = v > 0 ? 1.0 : -1.0;     // corners too
     return x;
 }
-#line 1536 "lit/taylormodel.nw"
+#line 1649 "lit/taylormodel.nw"
 template <class Check>
 int over_spaces(Check check, std::uint64_t seed) {
     std::mt19937_64 rng(seed);
@@ -68,10 +68,24 @@ int over_spaces(Check check, std::uint64_t seed) {
         }
     return points;
 }
-#line 1903 "lit/taylormodel.nw"
+#line 1987 "lit/taylormodel.nw"
+TaylorModel convex_dominated(const TaylorModel& a, std::mt19937_64& rng) {
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const TaylorSpace& s = a.space();
+    std::vector<double> c(a.coefficients());
+    std::vector<int> e(static_cast<std::size_t>(s.vars()), 0);
+    for (int i = 0; i < s.vars(); ++i) {
+        c[1 + static_cast<std::size_t>(i)] *= 0.2;                      // damp the linear part
+        e[static_cast<std::size_t>(i)] = 2;
+        c[s.index(e.data())] += 0.5 + 0.5 * u(rng);                     // and add a square
+        e[static_cast<std::size_t>(i)] = 0;
+    }
+    return TaylorModel::polynomial(s.order(), s.vars(), c, a.remainder());
+}
+#line 2113 "lit/taylormodel.nw"
 }  // namespace
 
-#line 1550 "lit/taylormodel.nw"
+#line 1663 "lit/taylormodel.nw"
 TEST_CASE("the four operations enclose their 200-bit values", "[taylormodel][arithmetic]") {
     const int points = over_spaces([](std::mt19937_64& rng, int order, int vars) {
         const Operand a = random_operand(rng, order, vars, 0.3, 1.0);
@@ -93,7 +107,7 @@ TEST_CASE("the four operations enclose their 200-bit values", "[taylormodel][ari
     }, 1);
     CHECK(points > 1500);
 }
-#line 1581 "lit/taylormodel.nw"
+#line 1694 "lit/taylormodel.nw"
 TEST_CASE("intrinsic functions and compositions enclose their 200-bit values", "[taylormodel][functions]") {
     using TF = std::function<TaylorModel(const TaylorModel&, const TaylorModel&)>;
     using BF = std::function<Big(const Big&, const Big&)>;
@@ -140,7 +154,7 @@ TEST_CASE("intrinsic functions and compositions enclose their 200-bit values", "
         CHECK(points > 1500);
     }
 }
-#line 1636 "lit/taylormodel.nw"
+#line 1749 "lit/taylormodel.nw"
 TEST_CASE("the remainder of sin shrinks like the Lagrange term", "[taylormodel][functions]") {
     for (int n = 1; n <= 12; ++n) {
         const TaylorModel x = TaylorModel::variable(n, 1, 0) / 4.0;
@@ -153,7 +167,7 @@ TEST_CASE("the remainder of sin shrinks like the Lagrange term", "[taylormodel][
         CHECK(std::fabs(s.coefficient({1}) - 0.25) < 1e-16);
     }
 }
-#line 1656 "lit/taylormodel.nw"
+#line 1769 "lit/taylormodel.nw"
 TEST_CASE("Taylor models keep the dependency that intervals lose", "[taylormodel][dependency]") {
     const TaylorModel x = TaylorModel::variable(6, 2, 0);
     CHECK(mag((x - x).range()) < 1e-15);
@@ -169,7 +183,7 @@ TEST_CASE("Taylor models keep the dependency that intervals lose", "[taylormodel
     CHECK(r.upper() >= 0.25);
     CHECK(width(xi * (1.0 - xi)) == 4.0);
 }
-#line 1676 "lit/taylormodel.nw"
+#line 1789 "lit/taylormodel.nw"
 TEST_CASE("evaluation, substitution, integration and composition enclose", "[taylormodel][operations]") {
     std::mt19937_64 rng(77);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -183,24 +197,24 @@ TEST_CASE("evaluation, substitution, integration and composition enclose", "[tay
                 INFO("order " << order << ", " << vars << " variables");
                 REQUIRE(verimob::test::inside(a.at(x), v.lower(), v.upper()));
                 
-#line 1700 "lit/taylormodel.nw"
+#line 1813 "lit/taylormodel.nw"
 {
     const double w = u(rng);
     const TaylorModel sub = substitute(a.tm, 0, Interval(w));
     auto xw = x; xw[0] = w;
     REQUIRE(encloses_at(sub, a.at(xw), x));
 }
-#line 1689 "lit/taylormodel.nw"
+#line 1802 "lit/taylormodel.nw"
                 
-#line 1712 "lit/taylormodel.nw"
+#line 1825 "lit/taylormodel.nw"
 for (int q = 1; q < order; ++q) {
     const TaylorModel low = truncate(a.tm, q);
     REQUIRE(low.order() == q);
     REQUIRE(encloses_at(low, a.at(x), x));
 }
-#line 1690 "lit/taylormodel.nw"
+#line 1803 "lit/taylormodel.nw"
                 
-#line 1725 "lit/taylormodel.nw"
+#line 1838 "lit/taylormodel.nw"
 {
     const TaylorModel I = integrate(a.tm, 0);
     const Big h = (Big(x[0]) + Big(1.0)) / Big(2.0), c = (Big(x[0]) - Big(1.0)) / Big(2.0);
@@ -225,9 +239,9 @@ for (int q = 1; q < order; ++q) {
     }
     REQUIRE(encloses_at(I, h * sum, x));
 }
-#line 1691 "lit/taylormodel.nw"
+#line 1804 "lit/taylormodel.nw"
                 
-#line 1759 "lit/taylormodel.nw"
+#line 1872 "lit/taylormodel.nw"
 if (order <= 6) {
     std::vector<Operand> g;
     std::vector<TaylorModel> gt;
@@ -247,10 +261,10 @@ if (order <= 6) {
     }
     REQUIRE(encloses_at(fg, fv + a.offset, y));
 }
-#line 1692 "lit/taylormodel.nw"
+#line 1805 "lit/taylormodel.nw"
             }
 }
-#line 1792 "lit/taylormodel.nw"
+#line 1905 "lit/taylormodel.nw"
 TEST_CASE("naive and LDB range bounds contain all values; the LDB is tighter", "[taylormodel][bounder]") {
     std::mt19937_64 rng(5);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -278,7 +292,59 @@ TEST_CASE("naive and LDB range bounds contain all values; the LDB is tighter", "
     INFO("total overestimation over the sampled range: naive " << naive_total << ", LDB " << ldb_total);
     CHECK(ldb_total < 0.5 * naive_total);
 }
-#line 1824 "lit/taylormodel.nw"
+#line 1948 "lit/taylormodel.nw"
+TEST_CASE("the QFB bound contains all 200-bit values and lies in the LDB bound", "[taylormodel][bounder][qfb]") {
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    double widths[2][3] = {};                       // [general, convex-dominated][naive, LDB, QFB]
+    for (int vars = 1; vars <= 6; ++vars)
+        for (int order = 2; order <= 10; ++order) {
+            if (verimob::detail::binomial(order + vars, vars) > 1001) continue;
+            for (int convex = 0; convex <= 1; ++convex) {
+                const Operand a = random_operand(rng, order, vars, u(rng), 1.0);
+                const TaylorModel t = convex ? convex_dominated(a.tm, rng) : a.tm;
+                const Interval nb = bound_naive(t), lb = bound_ldb(t), qb = bound_qfb(t);
+                CHECK(subset(qb, lb));
+                
+#line 1971 "lit/taylormodel.nw"
+std::vector<std::vector<double>> points;
+for (int i = 0; i < 30; ++i) points.push_back(random_point(rng, vars));
+for (int corner = 0; corner < (1 << vars); ++corner) {
+    std::vector<double> x(static_cast<std::size_t>(vars));
+    for (int v = 0; v < vars; ++v) x[static_cast<std::size_t>(v)] = (corner >> v) & 1 ? 1.0 : -1.0;
+    points.push_back(x);
+}
+for (const auto& x : points) {
+    const Big p = big_polynomial(t, x);
+    INFO("order " << order << ", " << vars << " variables, QFB " << qb);
+    REQUIRE(verimob::test::inside(p + Big(t.remainder().lower()), qb.lower(), qb.upper()));
+    REQUIRE(verimob::test::inside(p + Big(t.remainder().upper()), qb.lower(), qb.upper()));
+}
+#line 1961 "lit/taylormodel.nw"
+                for (int b = 0; b < 3; ++b) widths[convex][b] += width(b == 0 ? nb : b == 1 ? lb : qb);
+            }
+        }
+    for (int convex = 0; convex <= 1; ++convex)
+        WARN((convex ? "convex-dominated" : "general") << " operands, summed widths: naive " << widths[convex][0]
+             << ", LDB " << widths[convex][1] << ", QFB " << widths[convex][2]);
+}
+#line 2013 "lit/taylormodel.nw"
+TEST_CASE("the QFB bounds an interior minimum that the LDB misses", "[taylormodel][bounder][qfb]") {
+    const TaylorModel p = TaylorModel::polynomial(2, 2, {0.0, -0.1, 0.0, 1.0, 0.0, 1.0});
+    REQUIRE(p.coefficient({2, 0}) == 1.0);
+    REQUIRE(p.coefficient({0, 2}) == 1.0);
+    REQUIRE(p.coefficient({1, 0}) == -0.1);
+    const Big minimum = -(Big(0.1) * Big(0.1)) / Big(4.0), maximum = Big(2.0) + Big(0.1);
+    const Interval nb = bound_naive(p), lb = bound_ldb(p), qb = bound_qfb(p);
+    INFO("naive " << nb << ", LDB " << lb << ", QFB " << qb);
+    CHECK(verimob::test::inside(minimum, qb.lower(), qb.upper()));
+    CHECK(verimob::test::inside(maximum, qb.lower(), qb.upper()));
+    CHECK(qb.lower() >= minimum.to_double() - 1e-12);
+    CHECK(qb.lower() > lb.lower());
+    CHECK(lb.lower() < -0.09);
+    CHECK(nb.lower() < -0.09);
+}
+#line 2033 "lit/taylormodel.nw"
 TEST_CASE("bad input gets a clear error", "[taylormodel][errors]") {
     const TaylorModel a = TaylorModel::variable(5, 2, 0), b = TaylorModel::variable(6, 2, 0);
     const TaylorModel c = TaylorModel::variable(5, 3, 0);
