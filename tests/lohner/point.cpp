@@ -1,5 +1,5 @@
 // Tangled from lit/lohner.nw by notangle; do not edit: edit lit/lohner.nw and run make tangle.
-#line 1265 "lit/lohner.nw"
+#line 1283 "lit/lohner.nw"
 #include <catch2/catch.hpp>
 #include "verimob/lohner.hpp"
 #include "../support/big.hpp"
@@ -22,25 +22,29 @@ double check_steps(const IvpResult& r, Exact exact) {       // returns the large
     }
     return w;
 }
+// Largest widths with QR errors and with the default box errors; both runs must complete.
+template <class Fn, class Exact>
+std::pair<double, double> widths_qr_and_box(Fn f, const IVector& x0, double t_end, Exact exact) {
+    LohnerOptions turning;                                 // errors that turn with the flow
+    turning.doubleton_errors = SetRepresentation::QR;
+    const IvpResult r = LohnerIntegrator(f, turning).integrate(x0, 0.0, t_end);
+    const IvpResult d = LohnerIntegrator(f).integrate(x0, 0.0, t_end);
+    REQUIRE(r.completed());
+    REQUIRE(d.completed());
+    CHECK(r.t_reached == t_end);
+    CHECK(d.t_reached == t_end);
+    return {check_steps(r, exact), check_steps(d, exact)};
+}
 }  // namespace
 
-#line 1295 "lit/lohner.nw"
+#line 1326 "lit/lohner.nw"
 TEST_CASE("harmonic oscillator: enclosures contain cos t, -sin t", "[lohner][point]") {
     auto f = [](const auto& x, const auto&) { auto d = x; d(0) = x(1); d(1) = -x(0); return d; };
     IVector x0(2); x0 << Interval(1.0), Interval(0.0);
     auto exact = [](double t) { return std::vector<Big>{cos(Big(t)), -sin(Big(t))}; };
-    LohnerOptions turning;                                 // errors that turn with the flow
-    turning.doubleton_errors = SetRepresentation::QR;
-    const IvpResult r = LohnerIntegrator(f, turning).integrate(x0, 0.0, 10.0);
-    REQUIRE(r.completed());
-    const double w = check_steps(r, exact);
-    INFO("largest width " << w << " in " << r.steps.size() << " steps");
+    const auto [w, wd] = widths_qr_and_box(f, x0, 10.0, exact);
+    INFO("largest width " << w << ", with box errors " << wd);
     CHECK(w < 1e-12);
-    CHECK(r.t_reached == 10.0);
-    const IvpResult d = LohnerIntegrator(f).integrate(x0, 0.0, 10.0);   // default: box errors
-    REQUIRE(d.completed());
-    const double wd = check_steps(d, exact);
-    INFO("largest width with box errors " << wd);
     CHECK(wd < 2e-11);                                     // measured 2.1e-12: the box wraps them
 }
 
@@ -52,7 +56,7 @@ TEST_CASE("exponential decay: enclosures contain exp(-t)", "[lohner][point]") {
     const double w = check_steps(r, [](double t) { return std::vector<Big>{exp(-Big(t))}; });
     CHECK(w < 1e-14);
 }
-#line 1330 "lit/lohner.nw"
+#line 1352 "lit/lohner.nw"
 TEST_CASE("x' = x^2: enclosures contain 1/(1-t); break-down before the blow-up", "[lohner][point]") {
     auto f = [](const auto& x, const auto&) { auto d = x; d(0) = sqr(x(0)); return d; };
     IVector x0(1); x0 << Interval(1.0);
@@ -67,7 +71,7 @@ TEST_CASE("x' = x^2: enclosures contain 1/(1-t); break-down before the blow-up",
     CHECK_FALSE(b.message.empty());
     check_steps(b, exact);
 }
-#line 1347 "lit/lohner.nw"
+#line 1369 "lit/lohner.nw"
 TEST_CASE("Lorenz system: enclosures contain the 200-bit Taylor solution", "[lohner][point]") {
     auto f = [](const auto& x, const auto&) {
         using U = typename std::decay_t<decltype(x)>::Scalar;
@@ -83,16 +87,8 @@ TEST_CASE("Lorenz system: enclosures contain the 200-bit Taylor solution", "[loh
         return verimob::test::lorenz_taylor_big({Big(1.0), Big(1.0), Big(1.0)}, t,
                                                 std::max(1, static_cast<int>(t * 64)));
     };
-    LohnerOptions turning;                                 // errors that turn with the flow
-    turning.doubleton_errors = SetRepresentation::QR;
-    const IvpResult r = LohnerIntegrator(f, turning).integrate(x0, 0.0, 1.0);
-    REQUIRE(r.completed());
-    const double w = check_steps(r, exact);
-    INFO("largest width " << w << " in " << r.steps.size() << " steps");
+    const auto [w, wd] = widths_qr_and_box(f, x0, 1.0, exact);
+    INFO("largest width " << w << ", with box errors " << wd);
     CHECK(w < 1e-9);
-    const IvpResult d = LohnerIntegrator(f).integrate(x0, 0.0, 1.0);   // default: box errors
-    REQUIRE(d.completed());
-    const double wd = check_steps(d, exact);
-    INFO("largest width with box errors " << wd);
     CHECK(wd < 1e-7);                                      // measured 1.3e-8
 }

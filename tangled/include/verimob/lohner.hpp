@@ -1,5 +1,5 @@
 // Tangled from lit/lohner.nw by notangle; do not edit: edit lit/lohner.nw and run make tangle.
-#line 991 "lit/lohner.nw"
+#line 1008 "lit/lohner.nw"
 // verimob/lohner.hpp — verified IVP solver: interval Taylor series, Lohner's QR method.
 #pragma once
 #include <algorithm>
@@ -23,13 +23,13 @@
 #include "verimob/linalg.hpp"
 
 namespace verimob {
-#line 983 "lit/lohner.nw"
+#line 1000 "lit/lohner.nw"
 inline double thread_cpu_seconds() {
     timespec ts{};
     clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
     return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
-#line 608 "lit/lohner.nw"
+#line 625 "lit/lohner.nw"
 inline IVector inflate(const IVector& x, double rel, double abs_) {
     IVector y(x.size());
     for (Eigen::Index i = 0; i < x.size(); ++i) {
@@ -137,7 +137,7 @@ inline std::pair<Basis, IVector> next_errors(SetRepresentation set, const IMatri
     IVector rn = (b.inverse * SA) * r + b.inverse * missed;
     return {std::move(b), std::move(rn)};
 }
-#line 264 "lit/lohner.nw"
+#line 265 "lit/lohner.nw"
 enum class IvpStatus { Completed, NoAprioriEnclosure, StepSizeUnderflow, Stalled, WidthLimit,
                        EvaluationError };
 
@@ -152,7 +152,7 @@ inline const char* to_string(IvpStatus s) {
     }
     return "?";
 }
-#line 281 "lit/lohner.nw"
+#line 282 "lit/lohner.nw"
 struct LohnerOptions {
     int order = 20;                       // p: Taylor order of the step
     double tolerance = 1e-11;             // tau: local error target of the step size control
@@ -169,7 +169,7 @@ struct LohnerOptions {
     int piece_order = 6;                  // Taylor orders of S_k refined on the pieces
     std::vector<double> stop_at;          // times the steps must end on (exact output times)
 };
-#line 303 "lit/lohner.nw"
+#line 304 "lit/lohner.nw"
 inline void check_ivp_input(const LohnerOptions& o, const IVector& x0, double t0, double t_end) {
     auto fail = [](const std::string& what) {
         throw std::invalid_argument("verimob::LohnerIntegrator: " + what);
@@ -188,7 +188,7 @@ inline void check_ivp_input(const LohnerOptions& o, const IVector& x0, double t0
     for (Eigen::Index i = 0; i < x0.size(); ++i)
         if (!is_bounded(x0(i))) fail("initial component " + std::to_string(i) + " is unbounded");
 }
-#line 336 "lit/lohner.nw"
+#line 337 "lit/lohner.nw"
 struct IvpStep {
     double t0, t1;
     IVector enclosure;   // contains x(t1) for every initial value in the set
@@ -209,7 +209,7 @@ struct IvpResult {
     IVector at(double t) const;
     void write_csv(const std::string& path) const;
 };
-#line 359 "lit/lohner.nw"
+#line 360 "lit/lohner.nw"
 inline IVector IvpResult::at(double t) const {
     if (t == t0) return initial;
     for (const IvpStep& s : steps) {
@@ -239,7 +239,39 @@ inline void IvpResult::write_csv(const std::string& path) const {
         out << '\n';
     }
 }
-#line 397 "lit/lohner.nw"
+#line 398 "lit/lohner.nw"
+inline void start_result(IvpResult& res, std::vector<std::string> names, const IVector& x0, double t0,
+                         const std::string& solver) {
+    if (names.empty())
+        for (Eigen::Index i = 0; i < x0.size(); ++i) names.push_back("x" + std::to_string(i));
+    if (static_cast<Eigen::Index>(names.size()) != x0.size())
+        throw std::invalid_argument(solver + ": " + std::to_string(names.size()) + " names for " +
+                                    std::to_string(x0.size()) + " states");
+    res.names = std::move(names);
+    res.t0 = t0;
+    res.initial = x0;
+}
+// true (with status and message set) when the run must stop after a step ending at t
+inline bool must_stop(IvpResult& res, const IVector& box, double t, const std::vector<double>& accepted,
+                      double max_width_, int stall_steps, double stall_ratio) {
+    if (max_width(box) > max_width_) {
+        res.status = IvpStatus::WidthLimit;
+        res.message = "width " + std::to_string(max_width(box)) + " at t = " + std::to_string(t);
+        return true;
+    }
+    if (static_cast<int>(accepted.size()) <= stall_steps) return false;
+    std::vector<double> sorted(accepted);
+    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+    const double median = sorted[sorted.size() / 2];
+    if (!std::all_of(accepted.end() - stall_steps, accepted.end(),
+                     [&](double hk) { return hk < stall_ratio * median; }))
+        return false;
+    res.status = IvpStatus::Stalled;
+    res.message = "the last " + std::to_string(stall_steps) + " steps were below " +
+                  std::to_string(stall_ratio) + " x the median step " + std::to_string(median);
+    return true;
+}
+#line 438 "lit/lohner.nw"
 template <class Fn>
 class LohnerIntegrator {
 public:
@@ -249,7 +281,7 @@ public:
                         std::vector<std::string> names = {}) const;
 private:
     
-#line 415 "lit/lohner.nw"
+#line 456 "lit/lohner.nw"
 struct State {
     double t;
     Eigen::VectorXd m;   // the point \hat x_k
@@ -259,21 +291,21 @@ struct State {
     IVector r;           // the box r_k
     IVector box;         // the box enclosure of x(t_k)
 };
-#line 406 "lit/lohner.nw"
+#line 447 "lit/lohner.nw"
     
-#line 509 "lit/lohner.nw"
+#line 526 "lit/lohner.nw"
 std::optional<IvpStep> step(State& s, double& h, double t_end, double h_cap, IvpResult& res) const;
 double predict_step(const std::vector<IVector>& point_coeff) const;
 void refine_on_pieces(const State& s, TaylorJacobians<Interval>& bj) const;
 std::optional<IVector> apriori(const std::vector<IVector>& box_coeff, double t, double t1,
                                std::string& why) const;
-#line 407 "lit/lohner.nw"
+#line 448 "lit/lohner.nw"
     Fn f_;
     LohnerOptions o_;
 };
 
 template <class Fn> using TMoAWAIntegrator = LohnerIntegrator<Fn>;
-#line 427 "lit/lohner.nw"
+#line 468 "lit/lohner.nw"
 template <class Fn>
 IvpResult LohnerIntegrator<Fn>::integrate(const IVector& x0, double t0, double t_end,
                                           std::vector<std::string> names) const {
@@ -281,29 +313,22 @@ IvpResult LohnerIntegrator<Fn>::integrate(const IVector& x0, double t0, double t
     const auto cpu_start = thread_cpu_seconds();
     IvpResult res;
     
-#line 455 "lit/lohner.nw"
-if (names.empty())
-    for (Eigen::Index i = 0; i < x0.size(); ++i) names.push_back("x" + std::to_string(i));
-if (static_cast<Eigen::Index>(names.size()) != x0.size())
-    throw std::invalid_argument("verimob::LohnerIntegrator: " + std::to_string(names.size()) +
-                                " names for " + std::to_string(x0.size()) + " states");
-res.names = std::move(names);
-res.t0 = t0;
-res.initial = x0;
-#line 434 "lit/lohner.nw"
+#line 496 "lit/lohner.nw"
+start_result(res, std::move(names), x0, t0, "verimob::LohnerIntegrator");
+#line 475 "lit/lohner.nw"
     
-#line 447 "lit/lohner.nw"
+#line 488 "lit/lohner.nw"
 const Eigen::Index n = x0.size();
 State s{t0, mid(x0), Eigen::MatrixXd::Zero(n, n), x0 - mid(x0).template cast<Interval>(),
         Eigen::MatrixXd::Identity(n, n), IVector::Zero(n), x0};
 if (o_.set == SetRepresentation::Doubleton) s.C = Eigen::MatrixXd::Identity(n, n);
 else std::swap(s.r0, s.r);                       // fold the initial box into r
-#line 435 "lit/lohner.nw"
+#line 476 "lit/lohner.nw"
     double h = o_.h_max;
     std::vector<double> accepted;
     while (s.t < t_end) {
         
-#line 471 "lit/lohner.nw"
+#line 505 "lit/lohner.nw"
 std::optional<IvpStep> step;
 try {
     step = this->step(s, h, t_end, accepted.empty() ? o_.h_max : 2.0 * accepted.back(), res);
@@ -314,33 +339,16 @@ try {
 if (!step) break;
 accepted.push_back(step->t1 - step->t0);
 res.steps.push_back(*step);
-#line 485 "lit/lohner.nw"
-if (max_width(step->enclosure) > o_.max_width) {
-    res.status = IvpStatus::WidthLimit;
-    res.message = "width " + std::to_string(max_width(step->enclosure)) + " at t = " +
-                  std::to_string(step->t1);
+#line 519 "lit/lohner.nw"
+if (must_stop(res, step->enclosure, step->t1, accepted, o_.max_width, o_.stall_steps, o_.stall_ratio))
     break;
-}
-if (static_cast<int>(accepted.size()) > o_.stall_steps) {
-    std::vector<double> sorted(accepted);
-    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-    const double median = sorted[sorted.size() / 2];
-    const bool collapsed = std::all_of(accepted.end() - o_.stall_steps, accepted.end(),
-                                       [&](double hk) { return hk < o_.stall_ratio * median; });
-    if (collapsed) {
-        res.status = IvpStatus::Stalled;
-        res.message = "the last " + std::to_string(o_.stall_steps) + " steps were below " +
-                      std::to_string(o_.stall_ratio) + " x the median step " + std::to_string(median);
-        break;
-    }
-}
-#line 439 "lit/lohner.nw"
+#line 480 "lit/lohner.nw"
     }
     res.t_reached = s.t;
     res.cpu_seconds = thread_cpu_seconds() - cpu_start;
     return res;
 }
-#line 523 "lit/lohner.nw"
+#line 540 "lit/lohner.nw"
 template <class Fn>
 std::optional<IvpStep> LohnerIntegrator<Fn>::step(State& s, double& h, double t_end, double h_cap,
                                                   IvpResult& res) const {
@@ -358,7 +366,7 @@ std::optional<IvpStep> LohnerIntegrator<Fn>::step(State& s, double& h, double t_
     Interval hI;
     for (;;) {
         
-#line 553 "lit/lohner.nw"
+#line 570 "lit/lohner.nw"
 for (;;) {
     t1 = (t_end - s.t <= h) ? t_end : s.t + h;
     y = apriori(bj.coeff, s.t, t1, why);
@@ -371,20 +379,20 @@ for (;;) {
         return std::nullopt;
     }
 }
-#line 540 "lit/lohner.nw"
+#line 557 "lit/lohner.nw"
         hI = Interval(t1) - Interval(s.t);
         
-#line 685 "lit/lohner.nw"
+#line 702 "lit/lohner.nw"
 fp = taylor_coefficients(f_, *y, Interval(s.t, t1), p)[static_cast<std::size_t>(p)];
 z = pow(hI, p) * fp;
 const double target = std::max(o_.tolerance, o_.remainder_fraction * max_width(s.box));
 const double wz = max_width(z);
 if (wz <= target || h <= 2.0 * o_.h_min) break;
 h *= std::max(0.1, 0.9 * std::pow(target / wz, 1.0 / p));
-#line 542 "lit/lohner.nw"
+#line 559 "lit/lohner.nw"
     }
     
-#line 694 "lit/lohner.nw"
+#line 711 "lit/lohner.nw"
 State next = s;
 IVector u = pc[static_cast<std::size_t>(p - 1)];
 IMatrix S = bj.jac[static_cast<std::size_t>(p - 1)];
@@ -406,10 +414,10 @@ next.C = C_new;
 next.A = basis.A;
 next.box = intersect_or_first(direct, m_new.template cast<Interval>() + next.C.template cast<Interval>() * s.r0 +
                                           next.A.template cast<Interval>() * next.r);
-#line 544 "lit/lohner.nw"
+#line 561 "lit/lohner.nw"
     IvpStep out{s.t, t1, next.box, *y, {}};
     
-#line 726 "lit/lohner.nw"
+#line 743 "lit/lohner.nw"
 out.inside = [pc, jac = bj.jac, fp, old = s, y = *y, p](double t) {
     const Interval tau = Interval(t) - Interval(old.t);
     IVector uu = pc[static_cast<std::size_t>(p - 1)];
@@ -423,12 +431,12 @@ out.inside = [pc, jac = bj.jac, fp, old = s, y = *y, p](double t) {
                       (SS * old.A.template cast<Interval>()) * old.r;
     return intersect_or_first(x, y);
 };
-#line 546 "lit/lohner.nw"
+#line 563 "lit/lohner.nw"
     s = next;
     s.t = t1;
     return out;
 }
-#line 579 "lit/lohner.nw"
+#line 596 "lit/lohner.nw"
 template <class Fn>
 std::optional<IVector> LohnerIntegrator<Fn>::apriori(const std::vector<IVector>& c, double t,
                                                      double t1, std::string& why) const {
@@ -452,7 +460,7 @@ std::optional<IVector> LohnerIntegrator<Fn>::apriori(const std::vector<IVector>&
     }
     return std::nullopt;
 }
-#line 650 "lit/lohner.nw"
+#line 667 "lit/lohner.nw"
 template <class Fn>
 double LohnerIntegrator<Fn>::predict_step(const std::vector<IVector>& c) const {
     double h = HUGE_VAL;
@@ -464,11 +472,11 @@ double LohnerIntegrator<Fn>::predict_step(const std::vector<IVector>& c) const {
     }
     return std::max(0.9 * h, o_.h_min);
 }
-#line 812 "lit/lohner.nw"
+#line 829 "lit/lohner.nw"
 template <class Fn>
 void LohnerIntegrator<Fn>::refine_on_pieces(const State& s, TaylorJacobians<Interval>& bj) const {
     
-#line 841 "lit/lohner.nw"
+#line 858 "lit/lohner.nw"
 Eigen::Index k = 0;
 double longest = 0.0;
 for (Eigen::Index j = 0; j < s.r0.size(); ++j) {
@@ -476,7 +484,7 @@ for (Eigen::Index j = 0; j < s.r0.size(); ++j) {
     if (l > longest) { longest = l; k = j; }
 }
 if (longest == 0.0) return;                      // a point initial value: nothing to cut
-#line 815 "lit/lohner.nw"
+#line 832 "lit/lohner.nw"
     const int q = std::min(o_.piece_order, o_.order - 1), N = o_.jacobian_pieces;
     const IVector m = s.m.template cast<Interval>(), errors = s.A.template cast<Interval>() * s.r;
     const IMatrix C = s.C.template cast<Interval>();
@@ -500,7 +508,7 @@ if (longest == 0.0) return;                      // a point initial value: nothi
     }
     for (int i = 0; i <= q; ++i) at(bj.jac, i) = intersect_or_first(at(bj.jac, i), at(hulls, i));
 }
-#line 866 "lit/lohner.nw"
+#line 883 "lit/lohner.nw"
 struct SplitResult {
     std::vector<IVector> initial_pieces;
     std::vector<IvpResult> pieces;
@@ -514,14 +522,14 @@ struct SplitResult {
         return h;
     }
 };
-#line 887 "lit/lohner.nw"
+#line 904 "lit/lohner.nw"
 template <class Run>
 SplitResult split_and_integrate(const Run& run, const IVector& x0, double t_end, int max_pieces,
                                 int initial_pieces = 1) {
     const auto wall_start = std::chrono::steady_clock::now();
     SplitResult out;
     
-#line 920 "lit/lohner.nw"
+#line 937 "lit/lohner.nw"
 Eigen::Index wide = 0;
 for (Eigen::Index i = 1; i < x0.size(); ++i)
     if (width(x0(i)) > width(x0(wide))) wide = i;
@@ -539,20 +547,20 @@ out.pieces.resize(out.initial_pieces.size());
     for (std::size_t j = 0; j < out.pieces.size(); j += 2) out.pieces[j] = run(out.initial_pieces[j]);
     second.join();
 }
-#line 893 "lit/lohner.nw"
+#line 910 "lit/lohner.nw"
     for (;;) {
         
-#line 943 "lit/lohner.nw"
+#line 960 "lit/lohner.nw"
 std::size_t worst = 0;
 double first_end = HUGE_VAL;
 for (std::size_t i = 0; i < out.pieces.size(); ++i) {
     const double te = out.pieces[i].completed() ? t_end : out.pieces[i].t_reached;
     if (te < first_end) { first_end = te; worst = i; }
 }
-#line 895 "lit/lohner.nw"
+#line 912 "lit/lohner.nw"
         if (first_end >= t_end || static_cast<int>(out.pieces.size()) >= max_pieces) break;
         
-#line 952 "lit/lohner.nw"
+#line 969 "lit/lohner.nw"
 const IVector box = out.initial_pieces[worst];
 Eigen::Index k = 0;
 for (Eigen::Index i = 1; i < box.size(); ++i)
@@ -567,10 +575,10 @@ out.initial_pieces[worst] = left;
 out.pieces[worst] = std::move(left_result);
 out.initial_pieces.push_back(right);
 out.pieces.push_back(std::move(right_result));
-#line 897 "lit/lohner.nw"
+#line 914 "lit/lohner.nw"
     }
     
-#line 969 "lit/lohner.nw"
+#line 986 "lit/lohner.nw"
 out.t_reached = t_end;
 for (const IvpResult& r : out.pieces)
     if (!r.completed() && r.t_reached <= out.t_reached) {
@@ -578,7 +586,7 @@ for (const IvpResult& r : out.pieces)
         out.status = r.status;
         out.message = r.message;
     }
-#line 899 "lit/lohner.nw"
+#line 916 "lit/lohner.nw"
     out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     return out;
 }
@@ -592,5 +600,5 @@ SplitResult integrate_split(const Fn& f, const IVector& x0, double t0, double t_
     };
     return split_and_integrate(run, x0, t_end, max_pieces, initial_pieces);
 }
-#line 1032 "lit/lohner.nw"
+#line 1050 "lit/lohner.nw"
 }  // namespace verimob

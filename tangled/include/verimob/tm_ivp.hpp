@@ -1,5 +1,5 @@
 // Tangled from lit/taylormodel.nw by notangle; do not edit: edit lit/taylormodel.nw and run make tangle.
-#line 2891 "lit/taylormodel.nw"
+#line 2868 "lit/taylormodel.nw"
 // verimob/tm_ivp.hpp — verified IVP solver with Taylor models (COSY VI / RiOT type).
 #pragma once
 #include <algorithm>
@@ -61,7 +61,7 @@ inline void check_tm_ivp_input(const TaylorModelIvpOptions& o, const IVector& x0
     for (Eigen::Index i = 0; i < x0.size(); ++i)
         if (!is_bounded(x0(i))) fail("initial component " + std::to_string(i) + " is unbounded");
 }
-#line 2526 "lit/taylormodel.nw"
+#line 2519 "lit/taylormodel.nw"
 inline std::function<IVector(double)> inside_step(const VectorX<TaylorModel>& over, const IVector& range,
                                                   const IVector& spread, double t0, double t1) {
     auto models = std::make_shared<const VectorX<TaylorModel>>(over);
@@ -194,7 +194,7 @@ double TaylorModelIntegrator<Fn>::truncation_size(const TMVector& P) const {
     }
     return e;
 }
-#line 2748 "lit/taylormodel.nw"
+#line 2725 "lit/taylormodel.nw"
 template <class Fn>
 auto TaylorModelIntegrator<Fn>::variation(const Step& s, const IVector& AR, double t, double t1) const
     -> std::optional<Variation> {
@@ -213,7 +213,7 @@ auto TaylorModelIntegrator<Fn>::variation(const Step& s, const IVector& AR, doub
     }
     return std::nullopt;
 }
-#line 2774 "lit/taylormodel.nw"
+#line 2751 "lit/taylormodel.nw"
 template <class Fn>
 MatrixX<TaylorModel> TaylorModelIntegrator<Fn>::jacobian_along(const Step& s, const IVector& D, double t,
                                                                double t1) const {
@@ -228,7 +228,7 @@ MatrixX<TaylorModel> TaylorModelIntegrator<Fn>::jacobian_along(const Step& s, co
     };
     return value_and_jacobian(g, X).second;
 }
-#line 2799 "lit/taylormodel.nw"
+#line 2776 "lit/taylormodel.nw"
 template <class Fn>
 auto TaylorModelIntegrator<Fn>::variational_flow(const MatrixX<TaylorModel>& J, const IVector& AR, int vars,
                                                  double t, double t1) const -> std::optional<Variation> {
@@ -265,14 +265,7 @@ IvpResult TaylorModelIntegrator<Fn>::integrate(const IVector& x0, double t0, dou
     IvpResult res;
     
 #line 2455 "lit/taylormodel.nw"
-if (names.empty())
-    for (Eigen::Index i = 0; i < x0.size(); ++i) names.push_back("x" + std::to_string(i));
-if (static_cast<Eigen::Index>(names.size()) != x0.size())
-    throw std::invalid_argument("verimob::TaylorModelIntegrator: " + std::to_string(names.size()) +
-                                " names for " + std::to_string(x0.size()) + " states");
-res.names = std::move(names);
-res.t0 = t0;
-res.initial = x0;
+start_result(res, std::move(names), x0, t0, "verimob::TaylorModelIntegrator");   // Chapter 6
 #line 2441 "lit/taylormodel.nw"
     
 #line 2421 "lit/taylormodel.nw"
@@ -288,7 +281,7 @@ for (Eigen::Index i = 0; i < x0.size(); ++i) {
 }
 #line 2442 "lit/taylormodel.nw"
     
-#line 2733 "lit/taylormodel.nw"
+#line 2710 "lit/taylormodel.nw"
 const bool linear = o_.remainder != RemainderControl::Interval;
 Eigen::MatrixXd A = Eigen::MatrixXd::Identity(x0.size(), x0.size());
 IVector R(x0.size());
@@ -301,7 +294,7 @@ for (Eigen::Index i = 0; i < x0.size(); ++i) {
     std::vector<double> accepted;
     while (t < t_end) {
         
-#line 2472 "lit/taylormodel.nw"
+#line 2465 "lit/taylormodel.nw"
 std::optional<Step> step;
 std::optional<Variation> var;
 double t1 = t;
@@ -310,7 +303,7 @@ for (;;) {
     t1 = (t_end - t <= h) ? t_end : t + h;
     try {
         
-#line 2498 "lit/taylormodel.nw"
+#line 2491 "lit/taylormodel.nw"
 Interval rho = (Interval(t1) - Interval(t)) / 2.0;
 TaylorModel time = (TaylorModel::variable(o_.order, vars, vars - 1) + 1.0).scaled(rho).plus_constant(Interval(t));
 TMVector P = polynomial(xk, time, rho);
@@ -328,7 +321,7 @@ if (verified && linear) {
     if (!var) verified.reset();
 }
 step = std::move(verified);            // only now: a throwing variation leaves no step behind
-#line 2480 "lit/taylormodel.nw"
+#line 2473 "lit/taylormodel.nw"
     } catch (const std::exception& e) {
         last_error = e.what();
     }
@@ -342,12 +335,12 @@ if (!step) {
                   std::to_string(h) + (last_error.empty() ? "" : ": " + last_error);
     break;
 }
-#line 2547 "lit/taylormodel.nw"
+#line 2540 "lit/taylormodel.nw"
 const Eigen::Index d = x0.size();
 IVector box(d), range(step->range), spread = IVector::Constant(d, Interval(0.0));
 if (linear) {
     
-#line 2835 "lit/taylormodel.nw"
+#line 2812 "lit/taylormodel.nw"
 const IVector AR = A.template cast<Interval>() * R;
 Eigen::MatrixXd Yc(d, d);
 IMatrix W(d, d);
@@ -368,7 +361,7 @@ const Basis basis = next_basis(o_.remainder == RemainderControl::QR ? SetReprese
                                                                     : SetRepresentation::Parallelepiped, mid(SA), R);
 R = (basis.inverse * SA) * R + basis.inverse * rest;
 A = basis.A;
-#line 2551 "lit/taylormodel.nw"
+#line 2544 "lit/taylormodel.nw"
     range += var->deviation;
 }
 for (Eigen::Index i = 0; i < d; ++i) {
@@ -382,31 +375,15 @@ accepted.push_back(t1 - t);
 xk = step->x_end;
 t = t1;
 h = std::min(2.0 * (t1 - t0 > 0 ? accepted.back() : h), o_.h_max);
-#line 2571 "lit/taylormodel.nw"
-if (max_width(box) > o_.max_width) {
-    res.status = IvpStatus::WidthLimit;
-    res.message = "width " + std::to_string(max_width(box)) + " at t = " + std::to_string(t);
-    break;
-}
-if (static_cast<int>(accepted.size()) > o_.stall_steps) {
-    std::vector<double> sorted(accepted);
-    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-    const double median = sorted[sorted.size() / 2];
-    if (std::all_of(accepted.end() - o_.stall_steps, accepted.end(),
-                    [&](double hk) { return hk < o_.stall_ratio * median; })) {
-        res.status = IvpStatus::Stalled;
-        res.message = "the last " + std::to_string(o_.stall_steps) + " steps were below " +
-                      std::to_string(o_.stall_ratio) + " x the median step " + std::to_string(median);
-        break;
-    }
-}
+#line 2564 "lit/taylormodel.nw"
+if (must_stop(res, box, t, accepted, o_.max_width, o_.stall_steps, o_.stall_ratio)) break;
 #line 2447 "lit/taylormodel.nw"
     }
     res.t_reached = t;
     res.cpu_seconds = thread_cpu_seconds() - cpu_start;
     return res;
 }
-#line 2875 "lit/taylormodel.nw"
+#line 2852 "lit/taylormodel.nw"
 template <class Fn>
 SplitResult integrate_split_tm(const Fn& f, const IVector& x0, double t0, double t_end,
                                TaylorModelIvpOptions options, int max_pieces,
@@ -416,5 +393,5 @@ SplitResult integrate_split_tm(const Fn& f, const IVector& x0, double t0, double
     };
     return split_and_integrate(run, x0, t_end, max_pieces);
 }
-#line 2922 "lit/taylormodel.nw"
+#line 2899 "lit/taylormodel.nw"
 }  // namespace verimob
