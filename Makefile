@@ -10,7 +10,7 @@ SHELL := bash
 
 # Chapters in reading order.  A chapter is lit/<name>.nw; its tests tangle to
 # tests/<name>/*.cpp and link into one test binary per chapter.
-CHAPTERS := intro guide scalar interval linalg ad taylormodel campaign mechanics sundials ivp lohner tmivp paper
+CHAPTERS := intro guide scalar interval linalg ad taylormodel campaign mechanics sundials ivp lohner tmivp valencia paper
 NW       := $(wildcard $(addprefix lit/,$(addsuffix .nw,$(CHAPTERS))))
 STRAY_NW := $(filter-out $(NW),$(wildcard lit/*.nw))
 ifneq ($(STRAY_NW),)

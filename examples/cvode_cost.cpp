@@ -1,5 +1,5 @@
 // Tangled from lit/sundials.nw by notangle; do not edit: edit lit/sundials.nw and run make tangle.
-#line 1583 "lit/sundials.nw"
+#line 1599 "lit/sundials.nw"
 // The double pendulum with CVODE: Adams/BDF, AD/DQ Jacobians, fixed point; the counts (lit/sundials.nw).
 #include <algorithm>
 #include <chrono>
@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
             for (int variant = 0; variant < (m == Method::Adams ? 3 : 2); ++variant) {
                 
 // <<Count the work of one configuration>>
-#line 1624 "lit/sundials.nw"
+#line 1640 "lit/sundials.nw"
 CvodeSettings s;
 s.method = m;
 s.rtol = s.atol = tol;
@@ -47,11 +47,11 @@ if (variant < 2 && st.jacobian_evals > 0) {
     most = std::max(most, per);
 }
 if (tol == 1e-12 && variant == 0) (m == Method::Adams ? adams_steps : bdf_steps) = static_cast<double>(st.steps);
-#line 1608 "lit/sundials.nw"
+#line 1624 "lit/sundials.nw"
                 if (full) {
                     
 // <<Time the configuration on both forms of the model>>
-#line 1650 "lit/sundials.nw"
+#line 1666 "lit/sundials.nw"
 const auto best_ms = [&](const auto& system) {
     double best = HUGE_VAL;
     for (int rep = 0; rep < 5; ++rep) {
@@ -63,7 +63,7 @@ const auto best_ms = [&](const auto& system) {
     return best;
 };
 std::printf("    best of five: elements %.2f ms, formula %.2f ms\n", best_ms(sys), best_ms(sys_formula));
-#line 1610 "lit/sundials.nw"
+#line 1626 "lit/sundials.nw"
                 }
             }
     verimob::book::BookValues v("cvode_cost");

@@ -1,5 +1,5 @@
 // Tangled from lit/sundials.nw by notangle; do not edit: edit lit/sundials.nw and run make tangle.
-#line 1317 "lit/sundials.nw"
+#line 1333 "lit/sundials.nw"
 // The double pendulum of Fig. 3 over [0, 10] s, Adams, rtol = atol = 1e-12.
 #include <cmath>
 #include <cstdio>
@@ -19,16 +19,16 @@ int main() {
     tr.write_csv("pendulum.csv");
     
 // <<Write the step sizes of the pendulum run>>
-#line 1340 "lit/sundials.nw"
+#line 1356 "lit/sundials.nw"
 const Trajectory steps = integrate(sys, x0, 0.0, Output::every_step(10.0), s);
 std::ofstream h("steps.csv");
 h << "t,h\n";
 for (std::size_t k = 1; k < steps.t.size(); ++k)
     h << steps.t[k] << "," << steps.t[k] - steps.t[k - 1] << "\n";
-#line 1335 "lit/sundials.nw"
+#line 1351 "lit/sundials.nw"
     
 // <<Print the statistics and the energy drift of the pendulum run>>
-#line 1348 "lit/sundials.nw"
+#line 1364 "lit/sundials.nw"
 const double g = mid(pendulum.params().g);
 auto energy = [&](const Eigen::VectorXd& x) {
     const Eigen::VectorXd q = x.head(2), qd = x.tail(2);
@@ -51,5 +51,5 @@ v.number("energy", energy(tr.x.front()), "%.3g");
 const int drift_exponent = drift > 0.0 ? static_cast<int>(std::floor(std::log10(drift))) : 0;
 v.number("drift-mantissa", drift / std::pow(10.0, drift_exponent), "%.1f");
 v.number("drift-exponent", drift_exponent, "%.0f");
-#line 1336 "lit/sundials.nw"
+#line 1352 "lit/sundials.nw"
 }

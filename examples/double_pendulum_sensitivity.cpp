@@ -1,5 +1,5 @@
 // Tangled from lit/sundials.nw by notangle; do not edit: edit lit/sundials.nw and run make tangle.
-#line 1419 "lit/sundials.nw"
+#line 1435 "lit/sundials.nw"
 // The double pendulum's sensitivities to m1 and psi1(0), and [u].
 #include <algorithm>
 #include <cmath>
@@ -20,7 +20,7 @@ int main() {
     tr.write_csv("sensitivity.csv");
     
 // <<Write the reference uncertainty of psi1>>
-#line 1446 "lit/sundials.nw"
+#line 1462 "lit/sundials.nw"
 const Interval m1("[0.99, 1.01]"),
     psi10 = Interval(3.0) * pi_interval() / 4.0 * Interval("[0.99, 1.01]");
 const Interval nominal_m1(1.0), nominal_psi10(x0(0));             // a point: no uncertainty
@@ -42,10 +42,10 @@ for (std::size_t k = 0; k < tr.t.size(); ++k) {
 std::printf("%ld steps, %ld rhs evaluations, %ld sensitivity rhs evaluations, %ld Jacobians\n",
             tr.stats.steps, tr.stats.rhs_evals, tr.stats.sensitivity_rhs_evals,
                 tr.stats.jacobian_evals);
-#line 1438 "lit/sundials.nw"
+#line 1454 "lit/sundials.nw"
     
 // <<Sample the spread of psi1 over the initial box at t = 0.4 and 1>>
-#line 1478 "lit/sundials.nw"
+#line 1494 "lit/sundials.nw"
 CvodeSettings tight = s;
 tight.rtol = tight.atol = 1e-12;
 double lo[2] = {HUGE_VAL, HUGE_VAL}, hi[2] = {-HUGE_VAL, -HUGE_VAL};
@@ -67,5 +67,5 @@ v.number("linearized-0.4", width(linearized_range(tr, 80, 0, {nominal_m1, psi10}
 v.number("linearized-1", width(linearized_range(tr, 200, 0, {nominal_m1, psi10})), "%.3g");
 std::printf("sampled spread of psi1 over [psi1(0)]: %.4g at t = 0.4, %.4g at t = 1\n", hi[0] - lo[0],
             hi[1] - lo[1]);
-#line 1439 "lit/sundials.nw"
+#line 1455 "lit/sundials.nw"
 }

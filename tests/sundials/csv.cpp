@@ -1,5 +1,5 @@
 // Tangled from lit/sundials.nw by notangle; do not edit: edit lit/sundials.nw and run make tangle.
-#line 2559 "lit/sundials.nw"
+#line 2575 "lit/sundials.nw"
 #include <catch2/catch.hpp>
 #include <cstdlib>
 #include <sstream>

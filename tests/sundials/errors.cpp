@@ -1,5 +1,5 @@
 // Tangled from lit/sundials.nw by notangle; do not edit: edit lit/sundials.nw and run make tangle.
-#line 2306 "lit/sundials.nw"
+#line 2322 "lit/sundials.nw"
 #include <catch2/catch.hpp>
 #include <limits>
 #include "verimob/sundials_models.hpp"
@@ -20,7 +20,7 @@ template <class Change> auto run(Change change) {
 }
 
 // <<Test that bad settings are refused before integration>>
-#line 2383 "lit/sundials.nw"
+#line 2399 "lit/sundials.nw"
 TEST_CASE("bad tolerances and limits are refused before integration", "[sundials][errors]") {
     const double nan = std::numeric_limits<double>::quiet_NaN();
     CHECK_THROWS_WITH(run([](auto& s) { s.rtol = -1e-8; }), Contains("rtol = -1e-08"));
@@ -42,7 +42,7 @@ TEST_CASE("bad tolerances and limits are refused before integration", "[sundials
     CHECK_NOTHROW(run([](auto& s) { s.rtol = 0.0; s.atol = 1e-8; }));     // pure absolute control is fine
 }
 // <<Test that every limit of CVODE out of its range is refused by name>>
-#line 2337 "lit/sundials.nw"
+#line 2353 "lit/sundials.nw"
 TEST_CASE("every limit of CVODE out of its range is refused by name", "[sundials][errors]") {
     const double nan = std::numeric_limits<double>::quiet_NaN();
     CHECK_THROWS_WITH(run([](auto& s) { s.max_steps = -5; }), Contains("max_steps = -5"));
@@ -62,7 +62,7 @@ TEST_CASE("every limit of CVODE out of its range is refused by name", "[sundials
     CHECK_NOTHROW(run([](auto& s) { s.method = Method::BDF; s.max_order = 5; }));
 }
 // <<Test that bad output times and initial states are refused>>
-#line 2406 "lit/sundials.nw"
+#line 2422 "lit/sundials.nw"
 TEST_CASE("bad output times, initial states and names are refused", "[sundials][errors]") {
     const auto sys = verimob::test::explicit_pendulum();
     const auto x0 = verimob::test::pendulum_x0();
@@ -96,7 +96,7 @@ TEST_CASE("bad output times, initial states and names are refused", "[sundials][
         1.0}));                                            // t0 itself may be an output
 }
 // <<Test that bad time grids are refused>>
-#line 2361 "lit/sundials.nw"
+#line 2377 "lit/sundials.nw"
 TEST_CASE("time grids need n >= 1, finite increasing ends and distinct times", "[sundials][errors]") {
     const double nan = std::numeric_limits<double>::quiet_NaN();
     CHECK_THROWS_AS(time_grid(0.0, 1.0, -3), IntegrationSetupError);
@@ -116,7 +116,7 @@ TEST_CASE("time grids need n >= 1, finite increasing ends and distinct times", "
     CHECK(time_grid(0.0, 5.0, 1) == std::vector<double>{0.0, 5.0});
 }
 // <<Test that CVODE's failures become exceptions with the time reached>>
-#line 2451 "lit/sundials.nw"
+#line 2467 "lit/sundials.nw"
 TEST_CASE("too much work is reported with the time reached", "[sundials][errors]") {
     CvodeSettings s;
     s.rtol = s.atol = 1e-12;

@@ -1,12 +1,12 @@
 // Tangled from lit/sundials.nw by notangle; do not edit: edit lit/sundials.nw and run make tangle.
-#line 1865 "lit/sundials.nw"
+#line 1881 "lit/sundials.nw"
 #include <random>
 #include "verimob/sundials.hpp"
 #include "../support/prelude.hpp"
 
 namespace {
 // <<Define the linear test system>>
-#line 1883 "lit/sundials.nw"
+#line 1899 "lit/sundials.nw"
 struct Linear {
     template <class U> VectorX<U> operator()(const VectorX<U>& x, const U&,
         const VectorX<U>& p) const {
@@ -23,7 +23,7 @@ const std::vector<SensitivityOf> all_linear_sensitivities = {
         wrt_initial_value("v"),
     wrt_initial_value("w")};
 // <<Evaluate the closed-form solution and sensitivities in 200 bits>>
-#line 1901 "lit/sundials.nw"
+#line 1917 "lit/sundials.nw"
 struct Exact {
     std::array<Big, 3> x;
     std::array<std::array<Big, 3>, 5> s;    // s[j][i] = d x_i / d (omega, lambda, y0, v0, w0)_j
@@ -43,7 +43,7 @@ Exact exact_linear(double t_) {
     return r;
 }
 // <<Compare a value with its 200-bit reference relative to the tolerance>>
-#line 1922 "lit/sundials.nw"
+#line 1938 "lit/sundials.nw"
 // The accepted global error: K steps of local errors of at most sqrt(N) (rtol (1 + scale) + atol).
 double accepted_error(const Trajectory& tr, double scale, double rtol, double atol) {
     const double n = static_cast<double>(tr.state_names.size() * (1 + tr.sensitivity_labels.size()));
@@ -53,11 +53,11 @@ double accepted_error(const Trajectory& tr, double scale, double rtol, double at
 bool within(double value, const Big& ref, double bound) {
     return !(Big(bound) < verimob::test::abs(Big(value) - ref));
 }
-#line 1873 "lit/sundials.nw"
+#line 1889 "lit/sundials.nw"
 }  // namespace
 
 // <<Test the derivatives the callbacks use>>
-#line 1939 "lit/sundials.nw"
+#line 1955 "lit/sundials.nw"
 TEST_CASE("the AD derivatives of the right-hand side are the exact ones",
     "[sundials][linear][ad]") {
     const auto sys = linear_system();
@@ -80,7 +80,7 @@ TEST_CASE("the AD derivatives of the right-hand side are the exact ones",
     }
 }
 // <<Test the states of the linear system against the closed form>>
-#line 1968 "lit/sundials.nw"
+#line 1984 "lit/sundials.nw"
 TEST_CASE("Adams and BDF follow the closed-form solution of x' = A x", "[sundials][linear]") {
     const auto sys = linear_system();
     struct Run { Method m; JacobianSource j; Iteration it; };
@@ -113,7 +113,7 @@ TEST_CASE("Adams and BDF follow the closed-form solution of x' = A x", "[sundial
     }
 }
 // <<Test the sensitivities of the linear system against the closed form>>
-#line 2002 "lit/sundials.nw"
+#line 2018 "lit/sundials.nw"
 TEST_CASE("forward sensitivities of x' = A x agree with the closed form",
     "[sundials][linear][sensitivity]") {
     const auto sys = linear_system();
@@ -139,7 +139,7 @@ TEST_CASE("forward sensitivities of x' = A x agree with the closed form",
     }
 }
 // <<Test the every-step and dense outputs>>
-#line 2033 "lit/sundials.nw"
+#line 2049 "lit/sundials.nw"
 TEST_CASE("every-step output lists the steps, dense output interpolates them",
     "[sundials][linear][dense]") {
     const auto sys = linear_system();
@@ -177,7 +177,7 @@ TEST_CASE("every-step output lists the steps, dense output interpolates them",
     CHECK_THROWS_WITH(plain.dense.state(1.0), Catch::Matchers::Contains("CvodeSettings::dense"));
 }
 // <<Test the reference uncertainty of a decay>>
-#line 2079 "lit/sundials.nw"
+#line 2095 "lit/sundials.nw"
 TEST_CASE("the reference uncertainty is the first-order spread",
     "[sundials][linear][uncertainty]") {
     const auto sys = linear_system();

@@ -1,5 +1,5 @@
 // Tangled from lit/sundials.nw by notangle; do not edit: edit lit/sundials.nw and run make tangle.
-#line 2122 "lit/sundials.nw"
+#line 2138 "lit/sundials.nw"
 #include <catch2/catch.hpp>
 #include "verimob/sundials.hpp"
 #include "../support/big.hpp"
@@ -11,7 +11,7 @@ using namespace verimob::test;
 
 namespace {
 // <<Integrate the reference pendulum in 200 bits>>
-#line 2141 "lit/sundials.nw"
+#line 2157 "lit/sundials.nw"
 const PendulumData<Big> big_data{Big(1.0), Big(1.0), Big(1.0), Big(1.0), Big(g_nominal())};
 BigState<4> big_rhs(const BigState<4>& y) { return pendulum_rhs<Big>(y, big_data); }
 
@@ -27,11 +27,11 @@ const std::array<BigState<4>, 2>& reference() {
     static const auto ref = reference_pendulum(100);
     return ref;
 }
-#line 2133 "lit/sundials.nw"
+#line 2149 "lit/sundials.nw"
 }  // namespace
 
 // <<Test the pendulum against the 200-bit reference>>
-#line 2163 "lit/sundials.nw"
+#line 2179 "lit/sundials.nw"
 TEST_CASE("the 200-bit reference of the pendulum has converged", "[sundials][pendulum]") {
     const auto finer = reference_pendulum(200);
     for (int k = 0; k < 2; ++k)
@@ -64,7 +64,7 @@ TEST_CASE("CVODE's pendulum agrees with the 200-bit reference at t = 1 and 2 s",
     check_against_reference(double_pendulum_system(), "parametrized chain");
 }
 // <<Test the energy drift of the pendulum over ten seconds>>
-#line 2207 "lit/sundials.nw"
+#line 2223 "lit/sundials.nw"
 TEST_CASE("the pendulum's energy drifts over 10 s by no more than the tolerance allows",
     "[sundials][pendulum]") {
     const auto sys = explicit_pendulum();
@@ -90,7 +90,7 @@ TEST_CASE("the pendulum's energy drifts over 10 s by no more than the tolerance 
     }
 }
 // <<Test the pendulum's sensitivities against central differences>>
-#line 2266 "lit/sundials.nw"
+#line 2282 "lit/sundials.nw"
 template <class Sys>
 void check_central_differences(const Sys& sys, Method m) {
     const std::vector<double> times = time_grid(0.0, 2.0, 20);
@@ -106,7 +106,7 @@ void check_central_differences(const Sys& sys, Method m) {
     for (int j = 0; j < 4; ++j) {
         
 // <<Solve the pendulum at the perturbed parameter or initial value>>
-#line 2246 "lit/sundials.nw"
+#line 2262 "lit/sundials.nw"
 Trajectory up, down;
 double step = 0.0;                                            // the perturbation actually applied
 if (j < 3) {
@@ -124,7 +124,7 @@ if (j < 3) {
     down = integrate(sys, x_down, 0.0, Output::at(times), tight);
     step = x_up(0) - x_down(0);
 }
-#line 2280 "lit/sundials.nw"
+#line 2296 "lit/sundials.nw"
         for (std::size_t k = 0; k < times.size(); ++k)
             for (int i = 0; i < 4; ++i) {
                 const double cd = (up.x[k](i) - down.x[k](i)) / step;

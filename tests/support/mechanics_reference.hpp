@@ -1,5 +1,5 @@
 // Tangled from lit/mechanics.nw by notangle; do not edit: edit lit/mechanics.nw and run make tangle.
-#line 2139 "lit/mechanics.nw"
+#line 2159 "lit/mechanics.nw"
 // tests/support/mechanics_reference.hpp — 200-bit Lagrange references for spatial chains (lit/mechanics.nw).
 #pragma once
 #include <array>
@@ -9,7 +9,7 @@
 
 namespace verimob::test {
 // <<Define the 200-bit vector algebra of the reference>>
-#line 2153 "lit/mechanics.nw"
+#line 2173 "lit/mechanics.nw"
 using BVec = std::array<Big, 3>;
 using BMat = std::array<BVec, 3>;          // row-major
 inline BMat bmul(const BMat& A, const BMat& B) {
@@ -41,7 +41,7 @@ inline BMat brot(const BVec& u, const Big& q) {     // Rodrigues, u a unit vecto
     return R;
 }
 // <<Evaluate Lagrange's equations in 200-bit arithmetic>>
-#line 2186 "lit/mechanics.nw"
+#line 2206 "lit/mechanics.nw"
 struct RefBody { Big m; BMat I; std::function<BVec(const std::vector<Big>&)> p; std::function<BMat(const std::vector<Big>&)> R; };
 struct LagrangeModel {
     std::vector<RefBody> bodies;
@@ -54,7 +54,7 @@ struct LagrangeResult { std::vector<std::vector<Big>> M; std::vector<Big> Q; };
 inline std::vector<Big> shifted(std::vector<Big> q, std::size_t i, const Big& h) { q[i] = q[i] + h; return q; }
 
 // <<Form the 200-bit mass matrix from position Jacobians>>
-#line 2202 "lit/mechanics.nw"
+#line 2222 "lit/mechanics.nw"
 inline std::vector<std::vector<Big>> reference_mass_matrix(const LagrangeModel& m, const std::vector<Big>& q) {
     const std::size_t n = q.size();
     const Big h("1e-25"), two_h = Big(2.0) * h;
@@ -83,7 +83,7 @@ inline std::vector<std::vector<Big>> reference_mass_matrix(const LagrangeModel& 
     return M;
 }
 // <<Form the 200-bit generalised forces from Lagrange's equations>>
-#line 2232 "lit/mechanics.nw"
+#line 2252 "lit/mechanics.nw"
 inline Big reference_potential(const LagrangeModel& m, const std::vector<Big>& q) {
     Big V(0.0);
     for (const RefBody& b : m.bodies) V = V + b.m * m.g * b.p(q)[2];
@@ -111,5 +111,5 @@ inline LagrangeResult reference_equations(const LagrangeModel& m, const std::vec
     }
     return r;
 }
-#line 2149 "lit/mechanics.nw"
+#line 2169 "lit/mechanics.nw"
 }  // namespace verimob::test

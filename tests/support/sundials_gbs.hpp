@@ -1,5 +1,5 @@
 // Tangled from lit/sundials.nw by notangle; do not edit: edit lit/sundials.nw and run make tangle.
-#line 1776 "lit/sundials.nw"
+#line 1792 "lit/sundials.nw"
 // tests/support/sundials_gbs.hpp — Gragg-Bulirsch-Stoer extrapolation in 200-bit arithmetic.
 #pragma once
 #include <array>

@@ -1,5 +1,5 @@
 // Tangled from lit/sundials.nw by notangle; do not edit: edit lit/sundials.nw and run make tangle.
-#line 1717 "lit/sundials.nw"
+#line 1733 "lit/sundials.nw"
 // tests/support/sundials_pendulum.hpp — the closed-form double pendulum with a parameter vector.
 #pragma once
 #include <array>

@@ -20,12 +20,12 @@
 
 namespace verimob {
 // <<Name the coordinate axes>>
-#line 376 "lit/mechanics.nw"
+#line 378 "lit/mechanics.nw"
 enum class Axis { x, y, z };
 inline const char* axis_name(Axis a) { return a == Axis::x ? "x" : a == Axis::y ? "y" : "z"; }
 inline int axis_index(Axis a) { return static_cast<int>(a); }
 // <<Skip the operations with exact zeros>>
-#line 399 "lit/mechanics.nw"
+#line 401 "lit/mechanics.nw"
 template <class T> T sparse_mul(const T& a, const T& b) {
     if (known_zero(a) || known_zero(b)) return T(0.0);
     return a * b;
@@ -40,7 +40,7 @@ template <class T> T sparse_sub(const T& a, const T& b) {
     if (known_zero(a)) return -b;
     return a - b;
 }
-#line 417 "lit/mechanics.nw"
+#line 419 "lit/mechanics.nw"
 template <class T> Vector3<T> zero3() { return Vector3<T>(T(0.0), T(0.0), T(0.0)); }
 template <class T> Matrix3<T> identity3() {
     Matrix3<T> R;
@@ -58,7 +58,7 @@ template <class T> Vector3<T> scale3(const Vector3<T>& a, const T& s) {
     return Vector3<T>(sparse_mul(a(0), s), sparse_mul(a(1), s), sparse_mul(a(2), s));
 }
 // <<Form dot, cross and matrix products of 3-vectors>>
-#line 436 "lit/mechanics.nw"
+#line 438 "lit/mechanics.nw"
 template <class T> T dot(const Vector3<T>& a, const Vector3<T>& b) {
     return sparse_add(sparse_add(sparse_mul(a(0), b(0)), sparse_mul(a(1), b(1))), sparse_mul(a(2), b(2)));
 }
@@ -83,7 +83,7 @@ template <class T> Vector3<T> unit3(Axis a) {
     Vector3<T> e = zero3<T>(); e(axis_index(a)) = T(1.0); return e;
 }
 // <<Declare the mechanics error and the check of finite data>>
-#line 354 "lit/mechanics.nw"
+#line 356 "lit/mechanics.nw"
 class MechanicsError : public std::invalid_argument {
 public:
     using std::invalid_argument::invalid_argument;
@@ -100,7 +100,7 @@ template <class T> void require_finite(const Matrix3<T>& A, const std::string& w
     for (int i = 0; i < 9; ++i) require_finite(A(i), who, what);
 }
 // <<Give a frame an identity>>
-#line 471 "lit/mechanics.nw"
+#line 473 "lit/mechanics.nw"
 template <class T> class Frame {
 public:
     Frame() : id_(std::make_shared<Identity>()) {}
@@ -116,7 +116,7 @@ private:
     std::shared_ptr<Identity> id_;
 };
 // <<Give a joint variable an identity and a kind>>
-#line 488 "lit/mechanics.nw"
+#line 490 "lit/mechanics.nw"
 enum class VariableKind { angular, linear };
 
 template <class T> class JointVariable {
@@ -143,7 +143,7 @@ template <class T> struct LinearVariable : JointVariable<T> {
     explicit LinearVariable(std::string name) : LinearVariable() { this->named(std::move(name)); }
 };
 // <<Define the states of frames and coordinates>>
-#line 531 "lit/mechanics.nw"
+#line 533 "lit/mechanics.nw"
 template <class T> struct FrameState {
     Matrix3<T> R = identity3<T>();                                    // frame -> K0 coordinates
     Vector3<T> r = zero3<T>();                                        // origin, in K0
@@ -158,7 +158,7 @@ template <class T> struct CoordinateState {
     Matrix3<T> rot = identity3<T>();                                  // Rot(u, q), general axis only
 };
 // <<Define the workspace of an evaluation>>
-#line 553 "lit/mechanics.nw"
+#line 555 "lit/mechanics.nw"
 struct Layout {                                  // where each frame and coordinate lives
     std::unordered_map<const void*, int> frame, coordinate;
     std::size_t frames = 0, coordinates = 0;
@@ -186,7 +186,7 @@ private:
     std::vector<CoordinateState<T>> coordinates_;
 };
 // <<Declare the three passes of an element>>
-#line 595 "lit/mechanics.nw"
+#line 597 "lit/mechanics.nw"
 template <class T> struct Pass {
     bool applied_forces;    // gravity and force laws act (false: unit-acceleration pass)
     const T* time;
@@ -207,7 +207,7 @@ public:
     std::string label;                                          // the user's name, may be empty
 };
 // <<Describe an element by its place in the chain>>
-#line 617 "lit/mechanics.nw"
+#line 619 "lit/mechanics.nw"
 template <class T>
 std::string describe_element(const Element<T>& e, std::size_t index) {
     std::string s = "element " + std::to_string(index + 1) + " of the map chain (" + e.kind();
@@ -221,7 +221,7 @@ concept ElementHandle = requires(const H& h) {
     { h.element() } -> std::convertible_to<std::shared_ptr<Element<T>>>;
 };
 // <<Declare the joint element>>
-#line 640 "lit/mechanics.nw"
+#line 642 "lit/mechanics.nw"
 template <class T> class JointElement final : public Element<T> {
 public:
     JointElement(Frame<T> in, Frame<T> out, JointVariable<T> var, std::optional<Axis> named,
@@ -229,13 +229,13 @@ public:
         : in_(std::move(in)), out_(std::move(out)), var_(std::move(var)), named_(named), u_(std::move(u)) {
         
 // <<Check that the joint axis is a unit vector>>
-#line 673 "lit/mechanics.nw"
+#line 675 "lit/mechanics.nw"
 require_finite(u_, "verimob::ElementaryJoint (" + kind() + ")", "axis");
 const T e = dot(u_, u_) - 1.0;
 if (!certainly_positive(T(1e-12) - e) || !certainly_positive(T(1e-12) + e))
     throw MechanicsError("verimob::ElementaryJoint (" + kind() + "): the axis must be a unit vector; |u|^2 = " +
                          describe_value(T(dot(u_, u_))));
-#line 646 "lit/mechanics.nw"
+#line 648 "lit/mechanics.nw"
     }
     std::string kind() const override {
         return std::string(revolute() ? "revolute" : "prismatic") + " joint about " +
@@ -251,7 +251,7 @@ private:
     bool revolute() const { return var_.kind() == VariableKind::angular; }
     
 // <<Rotate vectors by the joint rotation>>
-#line 710 "lit/mechanics.nw"
+#line 712 "lit/mechanics.nw"
 Vector3<T> rotate(const CoordinateState<T>& q, const Vector3<T>& v, bool transposed) const {
     if (!named_) return transposed ? mul_transposed(q.rot, v) : mul(q.rot, v);
     const int i = (axis_index(*named_) + 1) % 3, j = (axis_index(*named_) + 2) % 3;
@@ -270,14 +270,14 @@ Vector3<T> along(const Vector3<T>& v, const T& amount) const {     // v + u * am
 T component(const Vector3<T>& v) const {                          // u . v
     return named_ ? v(axis_index(*named_)) : dot(u_, v);
 }
-#line 660 "lit/mechanics.nw"
+#line 662 "lit/mechanics.nw"
     Frame<T> in_, out_;
     JointVariable<T> var_;
     std::optional<Axis> named_;
     Vector3<T> u_;
 };
 // <<Wrap the joint element in the user's handle>>
-#line 684 "lit/mechanics.nw"
+#line 686 "lit/mechanics.nw"
 template <class T> class ElementaryJoint {
 public:
     ElementaryJoint(Frame<T> in, Frame<T> out, JointVariable<T> var, Axis axis)
@@ -292,7 +292,7 @@ private:
     std::shared_ptr<JointElement<T>> e_;
 };
 // <<Transmit the position through a joint>>
-#line 735 "lit/mechanics.nw"
+#line 737 "lit/mechanics.nw"
 template <class T> void JointElement<T>::position(Workspace<T>& ws, const Slots& s) const {
     const FrameState<T>& in = ws.frame(s.frames[0]);
     FrameState<T>& out = ws.frame(s.frames[1]);
@@ -307,14 +307,14 @@ template <class T> void JointElement<T>::position(Workspace<T>& ws, const Slots&
     if (!named_) {
         
 // <<Form the rotation about a general axis by Rodrigues' formula>>
-#line 758 "lit/mechanics.nw"
+#line 760 "lit/mechanics.nw"
 const T one_c = 1.0 - c.cos_q;
 for (int a = 0; a < 3; ++a)
     for (int b = 0; b < 3; ++b) c.rot(a, b) = one_c * u_(a) * u_(b) + (a == b ? c.cos_q : T(0.0));
 c.rot(1, 2) -= c.sin_q * u_(0); c.rot(2, 1) += c.sin_q * u_(0);
 c.rot(2, 0) -= c.sin_q * u_(1); c.rot(0, 2) += c.sin_q * u_(1);
 c.rot(0, 1) -= c.sin_q * u_(2); c.rot(1, 0) += c.sin_q * u_(2);
-#line 748 "lit/mechanics.nw"
+#line 750 "lit/mechanics.nw"
         out.R = mul(in.R, c.rot);
     } else {
         out.R = in.R;
@@ -323,7 +323,7 @@ c.rot(0, 1) -= c.sin_q * u_(2); c.rot(1, 0) += c.sin_q * u_(2);
     out.r = in.r;
 }
 // <<Transmit the motion through a joint>>
-#line 772 "lit/mechanics.nw"
+#line 774 "lit/mechanics.nw"
 template <class T> void JointElement<T>::motion(Workspace<T>& ws, const Slots& s) const {
     const FrameState<T>& in = ws.frame(s.frames[0]);
     FrameState<T>& out = ws.frame(s.frames[1]);
@@ -345,7 +345,7 @@ template <class T> void JointElement<T>::motion(Workspace<T>& ws, const Slots& s
     }
 }
 // <<Transmit the force back through a joint>>
-#line 801 "lit/mechanics.nw"
+#line 803 "lit/mechanics.nw"
 template <class T> void JointElement<T>::force(Workspace<T>& ws, const Slots& s, const Pass<T>&) const {
     FrameState<T>& in = ws.frame(s.frames[0]);
     const FrameState<T>& out = ws.frame(s.frames[1]);
@@ -362,14 +362,14 @@ template <class T> void JointElement<T>::force(Workspace<T>& ws, const Slots& s,
     }
 }
 // <<Declare the link element and its position pass>>
-#line 825 "lit/mechanics.nw"
+#line 827 "lit/mechanics.nw"
 template <class T> class LinkElement final : public Element<T> {
 public:
     LinkElement(Frame<T> in, Frame<T> out, Vector3<T> l, std::optional<Matrix3<T>> rot)
         : in_(std::move(in)), out_(std::move(out)), l_(std::move(l)), rot_(std::move(rot)) {
         
 // <<Check the offset and the rotation of a link>>
-#line 849 "lit/mechanics.nw"
+#line 851 "lit/mechanics.nw"
 require_finite(l_, "verimob::RigidLink", "offset");
 if (rot_) {                                     // columns orthonormal to 1e-12
     require_finite(*rot_, "verimob::RigidLink", "rotation");
@@ -382,7 +382,7 @@ if (rot_) {                                     // columns orthonormal to 1e-12
                                      " deviates by " + describe_value(e) + ")");
         }
 }
-#line 830 "lit/mechanics.nw"
+#line 832 "lit/mechanics.nw"
     }
     std::string kind() const override { return rot_ ? "rigid link with rotation" : "rigid link"; }
     std::vector<Frame<T>> inputs() const override { return {in_}; }
@@ -395,7 +395,7 @@ if (rot_) {                                     // columns orthonormal to 1e-12
     }
     
 // <<Transmit the motion and the force through a rigid link>>
-#line 882 "lit/mechanics.nw"
+#line 884 "lit/mechanics.nw"
 void motion(Workspace<T>& ws, const Slots& s) const override {
     const FrameState<T>& in = ws.frame(s.frames[0]);
     FrameState<T>& out = ws.frame(s.frames[1]);
@@ -415,14 +415,14 @@ void force(Workspace<T>& ws, const Slots& s, const Pass<T>&) const override {
     in.f = add3(in.f, f);
     in.tau = add3(in.tau, add3(rot_ ? mul(*rot_, out.tau) : out.tau, cross(l_, f)));
 }
-#line 841 "lit/mechanics.nw"
+#line 843 "lit/mechanics.nw"
 private:
     Frame<T> in_, out_;
     Vector3<T> l_;         // offset in input coordinates
     std::optional<Matrix3<T>> rot_;
 };
 // <<Wrap the link element in the user's handle>>
-#line 864 "lit/mechanics.nw"
+#line 866 "lit/mechanics.nw"
 template <class T> class RigidLink {
 public:
     RigidLink(Frame<T> in, Frame<T> out, Vector3<T> l)
@@ -435,7 +435,7 @@ private:
     std::shared_ptr<LinkElement<T>> e_;
 };
 // <<Find a principal minor that is certainly negative>>
-#line 955 "lit/mechanics.nw"
+#line 957 "lit/mechanics.nw"
 // The name and value of a principal minor of A that is certainly negative, if any.
 template <class T> std::optional<std::string> negative_principal_minor(const Matrix3<T>& A) {
     auto minor2 = [&](int i, int j) { return A(i, i) * A(j, j) - A(i, j) * A(j, i); };
@@ -449,7 +449,7 @@ template <class T> std::optional<std::string> negative_principal_minor(const Mat
     return std::nullopt;
 }
 // <<Declare the mass body>>
-#line 912 "lit/mechanics.nw"
+#line 914 "lit/mechanics.nw"
 template <class T> class MassBody final : public Element<T> {
 public:
     MassBody(Frame<T> K, T m, Vector3<T> c, std::optional<Matrix3<T>> I)
@@ -457,12 +457,12 @@ public:
         const std::string who = "verimob::MassElement (" + kind() + " at " + K_.describe() + ")";
         
 // <<Check the mass and the centre of mass>>
-#line 933 "lit/mechanics.nw"
+#line 935 "lit/mechanics.nw"
 require_finite(m_, who, "mass");
 if (!certainly_positive(m_))
     throw MechanicsError(who + ": the mass must be certainly positive, got m = " + describe_value(m_));
 require_finite(c_, who, "centre of mass");
-#line 918 "lit/mechanics.nw"
+#line 920 "lit/mechanics.nw"
         if (I_) check_inertia(*I_, who);
     }
     std::string kind() const override { return I_ ? "rigid body" : "point mass"; }
@@ -476,7 +476,7 @@ private:
     std::optional<Matrix3<T>> I_;
 };
 // <<Wrap the mass body in the user's handle>>
-#line 1012 "lit/mechanics.nw"
+#line 1014 "lit/mechanics.nw"
 template <class T> class MassElement {
 public:
     MassElement(Frame<T> K, T m) : MassElement(std::move(K), std::move(m), zero3<T>()) {}
@@ -490,7 +490,7 @@ private:
     std::shared_ptr<MassBody<T>> e_;
 };
 // <<Check that a tensor is an inertia tensor>>
-#line 970 "lit/mechanics.nw"
+#line 972 "lit/mechanics.nw"
 template <class T> void MassBody<T>::check_inertia(const Matrix3<T>& J, const std::string& who) {
     require_finite(J, who, "inertia tensor");
     T scale(1.0);                                        // 1 + |J|_F^2: non-negative in every arithmetic
@@ -513,7 +513,7 @@ template <class T> void MassBody<T>::check_inertia(const Matrix3<T>& J, const st
                                    "(I_j + I_k >= I_i; principal minor " + *bad + " of tr(I)/2 E - I)");
 }
 // <<Add the inertia force of a mass element>>
-#line 1001 "lit/mechanics.nw"
+#line 1003 "lit/mechanics.nw"
 template <class T> void MassBody<T>::force(Workspace<T>& ws, const Slots& s, const Pass<T>&) const {
     FrameState<T>& K = ws.frame(s.frames[0]);
     const Vector3<T> w_c = cross(K.omega, c_);
@@ -523,7 +523,7 @@ template <class T> void MassBody<T>::force(Workspace<T>& ws, const Slots& s, con
     if (I_) K.tau = sub3(K.tau, add3(mul(*I_, K.alpha), cross(K.omega, mul(*I_, K.omega))));
 }
 // <<Declare the spring--damper element>>
-#line 1038 "lit/mechanics.nw"
+#line 1040 "lit/mechanics.nw"
 template <class T> class SpringDamperElement final : public Element<T> {
 public:
     SpringDamperElement(Frame<T> A, Frame<T> B, T k, T l0, T d)
@@ -538,7 +538,7 @@ public:
         if (!pass.applied_forces) return;
         
 // <<Pull the two frames together along their line>>
-#line 1059 "lit/mechanics.nw"
+#line 1061 "lit/mechanics.nw"
 FrameState<T>& A = ws.frame(s.frames[0]);
 FrameState<T>& B = ws.frame(s.frames[1]);
 const Vector3<T> dr = sub3(B.r, A.r);
@@ -551,14 +551,14 @@ const Vector3<T> dv = sub3(mul(B.R, B.v), mul(A.R, A.v));
 const Vector3<T> pull = scale3(e, T(k_ * (l - l0_) + d_ * dot(e, dv)));    // on A, in K0
 A.f = add3(A.f, mul_transposed(A.R, pull));
 B.f = sub3(B.f, mul_transposed(B.R, pull));
-#line 1051 "lit/mechanics.nw"
+#line 1053 "lit/mechanics.nw"
     }
 private:
     Frame<T> A_, B_;
     T k_, l0_, d_;
 };
 // <<Wrap the spring--damper element in the user's handle>>
-#line 1074 "lit/mechanics.nw"
+#line 1076 "lit/mechanics.nw"
 template <class T> class SpringDamper {
 public:
     SpringDamper(Frame<T> A, Frame<T> B, T stiffness, T rest_length, T damping)
@@ -570,7 +570,7 @@ private:
     std::shared_ptr<SpringDamperElement<T>> e_;
 };
 // <<Declare the joint force element and its handle>>
-#line 1094 "lit/mechanics.nw"
+#line 1096 "lit/mechanics.nw"
 template <class T> class JointForceElement final : public Element<T> {
 public:
     using Law = std::function<T(const T& q, const T& qd, const T& t)>;
@@ -598,7 +598,7 @@ private:
     std::shared_ptr<JointForceElement<T>> e_;
 };
 // <<Define the map chain and the variable list>>
-#line 1129 "lit/mechanics.nw"
+#line 1131 "lit/mechanics.nw"
 template <class T> class MapChain {
 public:
     template <ElementHandle<T> H> MapChain& operator<<(const H& h) {
@@ -626,7 +626,7 @@ private:
     std::vector<JointVariable<T>> vars_;
 };
 // <<Define the mechanical system>>
-#line 1169 "lit/mechanics.nw"
+#line 1171 "lit/mechanics.nw"
 template <class T> class MechanicalSystem {
 public:
     MechanicalSystem(VariableList<T> q, MapChain<T> chain, Frame<T> base, Axis up,
@@ -646,7 +646,7 @@ public:
     }
     
 // <<Declare the evaluations of a mechanical system>>
-#line 1210 "lit/mechanics.nw"
+#line 1212 "lit/mechanics.nw"
 void equations(Workspace<T>& ws, const VectorX<T>& q, const VectorX<T>& qd, const T& t, MatrixX<T>& M,
                VectorX<T>& Q) const;
 void equations(const VectorX<T>& q, const VectorX<T>& qd, const T& t, MatrixX<T>& M, VectorX<T>& Q) const {
@@ -658,7 +658,7 @@ VectorX<T> generalized_forces(const VectorX<T>& q, const VectorX<T>& qd, const T
 VectorX<T> accelerations(const VectorX<T>& q, const VectorX<T>& qd, const T& t) const;
 VectorX<T> rhs(const VectorX<T>& x, const T& t) const;
 Workspace<T> kinematics(const VectorX<T>& q, const VectorX<T>& qd, const VectorX<T>& qdd) const;
-#line 1187 "lit/mechanics.nw"
+#line 1189 "lit/mechanics.nw"
 private:
     void validate();
     void check_state(const VectorX<T>& q, const VectorX<T>& qd, const T& t) const;
@@ -675,7 +675,7 @@ private:
     std::vector<Frame<T>> frames_;      // every frame, base first, in the order of their slots
 };
 // <<Check the model of a mechanical system>>
-#line 1234 "lit/mechanics.nw"
+#line 1236 "lit/mechanics.nw"
 template <class T> void MechanicalSystem<T>::validate() {
     const auto& els = chain_.elements();
     std::unordered_map<const void*, std::size_t> frame_driver, var_driver;   // id -> element index
@@ -689,7 +689,7 @@ template <class T> void MechanicalSystem<T>::validate() {
         Slots slots;
         
 // <<Check the inputs of element i>>
-#line 1257 "lit/mechanics.nw"
+#line 1259 "lit/mechanics.nw"
 for (const Frame<T>& f : els[i]->inputs()) {
     if (!frame_driver.count(f.id()))
         throw MechanicsError(who(i) + ": its input, " + f.describe() +
@@ -701,10 +701,10 @@ for (const JointVariable<T>& v : els[i]->variables_read()) {
         throw MechanicsError(who(i) + ": its " + v.describe() + " is driven by no joint upstream");
     slots.coordinates.push_back(layout->coordinate.at(v.id()));
 }
-#line 1246 "lit/mechanics.nw"
+#line 1248 "lit/mechanics.nw"
         
 // <<Check the outputs of element i>>
-#line 1271 "lit/mechanics.nw"
+#line 1273 "lit/mechanics.nw"
 for (const Frame<T>& f : els[i]->outputs()) {
     const auto it = frame_driver.find(f.id());
     if (it != frame_driver.end())
@@ -727,12 +727,12 @@ for (const JointVariable<T>& v : els[i]->variables_driven()) {
     layout->coordinate[v.id()] = slot;
     slots.coordinates.push_back(slot);
 }
-#line 1247 "lit/mechanics.nw"
+#line 1249 "lit/mechanics.nw"
         slots_.push_back(std::move(slots));
     }
     
 // <<Check the variable list against the driven variables>>
-#line 1299 "lit/mechanics.nw"
+#line 1301 "lit/mechanics.nw"
 if (q_.size() == 0) throw MechanicsError("verimob::MechanicalSystem: the variable list is empty");
 std::unordered_map<const void*, std::size_t> listed;
 for (std::size_t k = 0; k < q_.size(); ++k) {
@@ -749,13 +749,13 @@ for (const auto& [id, i] : var_driver)
     if (!listed.count(id))
         throw MechanicsError("verimob::MechanicalSystem: " + describe_element(*els[i], i) +
                              " drives a variable that the variable list does not name");
-#line 1250 "lit/mechanics.nw"
+#line 1252 "lit/mechanics.nw"
     layout->frames = layout->frame.size();
     layout->coordinates = layout->coordinate.size();
     layout_ = std::move(layout);
 }
 // <<Set the coordinates and run the position pass>>
-#line 1323 "lit/mechanics.nw"
+#line 1325 "lit/mechanics.nw"
 template <class T> void MechanicalSystem<T>::set_positions(Workspace<T>& ws, const VectorX<T>& q) const {
     for (std::size_t k = 0; k < listed_.size(); ++k) ws.coordinate(listed_[k]).q = q(static_cast<Eigen::Index>(k));
     FrameState<T>& K0 = ws.frame(0);
@@ -765,7 +765,7 @@ template <class T> void MechanicalSystem<T>::set_positions(Workspace<T>& ws, con
     for (std::size_t i = 0; i < els.size(); ++i) els[i]->position(ws, slots_[i]);
 }
 // <<Run one motion pass and one force pass>>
-#line 1334 "lit/mechanics.nw"
+#line 1336 "lit/mechanics.nw"
 template <class T>
 void MechanicalSystem<T>::run_pass(Workspace<T>& ws, const VectorX<T>& qd, const VectorX<T>& qdd, bool dynamic,
                                    const T& t) const {
@@ -786,7 +786,7 @@ void MechanicalSystem<T>::run_pass(Workspace<T>& ws, const VectorX<T>& qd, const
     for (std::size_t i = els.size(); i-- > 0;) els[i]->force(ws, slots_[i], pass);
 }
 // <<Assemble the mass matrix and the generalised forces>>
-#line 1361 "lit/mechanics.nw"
+#line 1363 "lit/mechanics.nw"
 template <class T>
 void MechanicalSystem<T>::equations(Workspace<T>& ws, const VectorX<T>& q, const VectorX<T>& qd, const T& t,
                                     MatrixX<T>& M, VectorX<T>& Q) const {
@@ -806,7 +806,7 @@ void MechanicalSystem<T>::equations(Workspace<T>& ws, const VectorX<T>& q, const
     }
 }
 // <<Check the state of an evaluation>>
-#line 1382 "lit/mechanics.nw"
+#line 1384 "lit/mechanics.nw"
 template <class T>
 void MechanicalSystem<T>::check_state(const VectorX<T>& q, const VectorX<T>& qd, const T& t) const {
     const int n = dof();
@@ -824,7 +824,7 @@ void MechanicalSystem<T>::check_state(const VectorX<T>& q, const VectorX<T>& qd,
         throw MechanicsError("verimob::MechanicalSystem: the time is not finite: " + describe_value(t));
 }
 // <<Evaluate the mass matrix, the forces and the accelerations alone>>
-#line 1401 "lit/mechanics.nw"
+#line 1403 "lit/mechanics.nw"
 template <class T> MatrixX<T> MechanicalSystem<T>::mass_matrix(const VectorX<T>& q) const {
     MatrixX<T> M; VectorX<T> Q;
     VectorX<T> qd(q.size());
@@ -849,7 +849,7 @@ VectorX<T> MechanicalSystem<T>::accelerations(const VectorX<T>& q, const VectorX
     }
 }
 // <<Evaluate the state-space right-hand side>>
-#line 1427 "lit/mechanics.nw"
+#line 1429 "lit/mechanics.nw"
 template <class T> VectorX<T> MechanicalSystem<T>::rhs(const VectorX<T>& x, const T& t) const {
     const int n = dof();
     if (x.size() != 2 * n)
@@ -863,7 +863,7 @@ template <class T> VectorX<T> MechanicalSystem<T>::rhs(const VectorX<T>& x, cons
     return xd;
 }
 // <<Run the kinematic passes alone>>
-#line 1447 "lit/mechanics.nw"
+#line 1449 "lit/mechanics.nw"
 template <class T>
 Workspace<T> MechanicalSystem<T>::kinematics(const VectorX<T>& q, const VectorX<T>& qd,
                                              const VectorX<T>& qdd) const {
@@ -874,7 +874,7 @@ Workspace<T> MechanicalSystem<T>::kinematics(const VectorX<T>& q, const VectorX<
     return ws;
 }
 // <<Cache one model per arithmetic>>
-#line 1471 "lit/mechanics.nw"
+#line 1473 "lit/mechanics.nw"
 class ModelCache {
 public:
     template <class M, class P> const M& get(const P& params) {
@@ -888,7 +888,7 @@ private:
     std::unordered_map<std::type_index, std::shared_ptr<const void>> models_;
 };
 // <<Define the model family>>
-#line 1493 "lit/mechanics.nw"
+#line 1495 "lit/mechanics.nw"
 template <template <class> class Model, class Params> class ModelFamily {
 public:
     explicit ModelFamily(Params p = Params{}) : params_(std::move(p)), cache_(std::make_shared<ModelCache>()) {}
@@ -917,7 +917,7 @@ private:
     std::shared_ptr<ModelCache> cache_;
 };
 // <<Enclose f over a box by the mean-value form>>
-#line 1543 "lit/mechanics.nw"
+#line 1545 "lit/mechanics.nw"
 template <class Fn> IVector mean_value_enclosure(const Fn& f, const IVector& box, const Interval& t) {
     const IVector m = mid(box).template cast<Interval>();
     const IVector fm = f(m, t);

@@ -1,5 +1,5 @@
 // Tangled from lit/sundials.nw by notangle; do not edit: edit lit/sundials.nw and run make tangle.
-#line 36 "lit/sundials.nw"
+#line 37 "lit/sundials.nw"
 // verimob/sundials.hpp — floating-point integration of x' = f(x, t; p) with CVODES:
 // Adams and BDF, Jacobians and forward sensitivities by AD, dense output.
 #pragma once
@@ -25,16 +25,17 @@
 #include "verimob/ad.hpp"
 #include "verimob/interval.hpp"
 #include "verimob/linalg.hpp"
+#include "verimob/sensitivity_request.hpp"
 
 namespace verimob {
 namespace cvode_detail {
 // <<Print a double in the shortest decimal that reads back>>
-#line 486 "lit/sundials.nw"
+#line 502 "lit/sundials.nw"
 inline std::string number(double v) { return detail::decimal(v); }
-#line 65 "lit/sundials.nw"
+#line 67 "lit/sundials.nw"
 }  // namespace cvode_detail
 // <<Declare the errors of floating-point integration>>
-#line 490 "lit/sundials.nw"
+#line 506 "lit/sundials.nw"
 class IntegrationSetupError : public std::invalid_argument {
 public:
     using std::invalid_argument::invalid_argument;
@@ -57,7 +58,7 @@ private:
     std::exception_ptr cause_;
 };
 // <<Define the ODE system with named states and parameters>>
-#line 252 "lit/sundials.nw"
+#line 253 "lit/sundials.nw"
 struct NamedValue {
     std::string name;
     double value;
@@ -70,7 +71,7 @@ public:
         : f_(std::move(f)), states_(std::move(state_names)), params_(std::move(parameters)) {
         
 // <<Check the names of the states and parameters>>
-#line 294 "lit/sundials.nw"
+#line 295 "lit/sundials.nw"
 if (states_.empty()) throw IntegrationSetupError("verimob::OdeSystem: a system needs at least one state");
 std::vector<std::string> all = states_;
 for (const auto& p : params_) {
@@ -84,7 +85,7 @@ for (std::size_t i = 0; i < all.size(); ++i) {
         if (all[i] == all[j])
             throw IntegrationSetupError("verimob::OdeSystem: name " + all[i] + " used twice");
 }
-#line 263 "lit/sundials.nw"
+#line 264 "lit/sundials.nw"
     }
     int dim() const { return static_cast<int>(states_.size()); }
     int parameter_count() const { return static_cast<int>(params_.size()); }
@@ -101,13 +102,13 @@ for (std::size_t i = 0; i < all.size(); ++i) {
     }
     
 // <<Change a nominal parameter of an ODE system>>
-#line 330 "lit/sundials.nw"
+#line 331 "lit/sundials.nw"
 OdeSystem with_parameter(std::string_view name, double value) const {
     OdeSystem copy = *this;
     copy.params_[parameter_index(name)].value = value;
     return copy;
 }
-#line 278 "lit/sundials.nw"
+#line 279 "lit/sundials.nw"
     template <class U>
     VectorX<U> operator()(const VectorX<U>& x, const U& t, const VectorX<U>& p) const {
         return VectorX<U>(f_(x, t, p));
@@ -115,7 +116,7 @@ OdeSystem with_parameter(std::string_view name, double value) const {
 private:
     
 // <<Look up a state or parameter by name>>
-#line 310 "lit/sundials.nw"
+#line 311 "lit/sundials.nw"
 std::vector<std::string> parameter_names() const {
     std::vector<std::string> names;
     for (const auto& p : params_) names.push_back(p.name);
@@ -130,13 +131,13 @@ static int find_name(std::string_view name, const std::vector<std::string>& name
     throw IntegrationSetupError("verimob::OdeSystem: no " + std::string(what) + " named " +
                                 std::string(name) + " (known: " + (known.empty() ? "none" : known) + ")");
 }
-#line 284 "lit/sundials.nw"
+#line 285 "lit/sundials.nw"
     Fn f_;
     std::vector<std::string> states_;
     std::vector<NamedValue> params_;
 };
 // <<Make an ODE system from a callable>>
-#line 341 "lit/sundials.nw"
+#line 342 "lit/sundials.nw"
 template <class Fn>
 struct IgnoreParameters {
     Fn f;
@@ -157,7 +158,7 @@ auto ode_system(Fn f, std::vector<std::string> state_names) {
         std::move(state_names));
 }
 // <<Define the settings of CVODE>>
-#line 371 "lit/sundials.nw"
+#line 372 "lit/sundials.nw"
 enum class Method { Adams, BDF };
 enum class JacobianSource { AD, DifferenceQuotient };
 enum class Iteration { Newton, FixedPoint };
@@ -176,7 +177,7 @@ struct CvodeSettings {
     bool dense = false;                        // keep the interpolant of every step
 };
 // <<Define the output request>>
-#line 395 "lit/sundials.nw"
+#line 396 "lit/sundials.nw"
 class Output {
 public:
     static Output at(std::vector<double> times) {
@@ -203,7 +204,7 @@ private:
     double t_end_ = std::numeric_limits<double>::quiet_NaN();
 };
 // <<Make an equally spaced time grid>>
-#line 432 "lit/sundials.nw"
+#line 433 "lit/sundials.nw"
 inline std::vector<double> time_grid(double a, double b, int n) {
     using cvode_detail::number;
     auto refuse = [](const std::string& why) { throw IntegrationSetupError("verimob::time_grid: " + why); };
@@ -220,22 +221,8 @@ inline std::vector<double> time_grid(double a, double b, int n) {
                    number(a) + ", " + number(b) + "]");
     return t;
 }
-// <<Define the sensitivity request>>
-#line 455 "lit/sundials.nw"
-struct SensitivityOf {
-    enum class Kind { Parameter, InitialValue };
-    Kind kind;
-    std::string name;
-    std::string label() const { return kind == Kind::Parameter ? name : name + "_0"; }
-};
-inline SensitivityOf wrt_parameter(std::string name) {
-    return {SensitivityOf::Kind::Parameter, std::move(name)};
-}
-inline SensitivityOf wrt_initial_value(std::string state) {
-    return {SensitivityOf::Kind::InitialValue, std::move(state)};
-}
 // <<Define the dense output>>
-#line 553 "lit/sundials.nw"
+#line 569 "lit/sundials.nw"
 class DenseOutput {
 public:
     struct Piece {
@@ -259,7 +246,7 @@ public:
 private:
     
 // <<Find the step that contains a time>>
-#line 587 "lit/sundials.nw"
+#line 603 "lit/sundials.nw"
 const Piece& piece_at(double t) const {
     if (pieces_.empty())
         throw IntegrationSetupError("verimob::DenseOutput: empty (set CvodeSettings::dense)");
@@ -270,7 +257,7 @@ const Piece& piece_at(double t) const {
                                      [](const Piece& p, double v) { return p.t_right < v; });
     return *it;
 }
-#line 575 "lit/sundials.nw"
+#line 591 "lit/sundials.nw"
     template <class M>
     static M horner(const std::vector<M>& c, double dt) {
         if (c.empty()) throw IntegrationSetupError("verimob::DenseOutput: no sensitivities were recorded");
@@ -281,7 +268,7 @@ const Piece& piece_at(double t) const {
     std::vector<Piece> pieces_;
 };
 // <<Define the trajectory>>
-#line 520 "lit/sundials.nw"
+#line 536 "lit/sundials.nw"
 struct CvodeStatistics {
     long steps = 0, rhs_evals = 0, rhs_evals_for_jacobian = 0, jacobian_evals = 0;
     long linear_setups = 0, error_test_failures = 0;
@@ -302,7 +289,7 @@ struct Trajectory {
     std::vector<std::string> warnings;               // CVODE's warnings, in order
     
 // <<Write a trajectory as CSV>>
-#line 605 "lit/sundials.nw"
+#line 621 "lit/sundials.nw"
 std::string csv_header() const {
     std::string h = "t";
     for (const auto& n : state_names) h += "," + n;
@@ -329,25 +316,25 @@ void write_csv(const std::string& path) const {
     write_csv(f);
     if (!f) throw std::runtime_error("verimob::Trajectory: error writing " + path);
 }
-#line 539 "lit/sundials.nw"
+#line 555 "lit/sundials.nw"
 };
 
-#line 76 "lit/sundials.nw"
+#line 77 "lit/sundials.nw"
 namespace cvode_detail {
 // <<Check the settings>>
-#line 648 "lit/sundials.nw"
+#line 664 "lit/sundials.nw"
 inline void check_settings(const CvodeSettings& s) {
     auto bad = [](const std::string& m) { throw IntegrationSetupError("verimob::integrate: " + m); };
     
 // <<Check that the settings' enumerators are of their enumerations>>
-#line 678 "lit/sundials.nw"
+#line 694 "lit/sundials.nw"
 if (s.method != Method::Adams && s.method != Method::BDF)
     bad("method = " + std::to_string(static_cast<int>(s.method)) + " is neither Adams nor BDF");
 if (s.jacobian != JacobianSource::AD && s.jacobian != JacobianSource::DifferenceQuotient)
     bad("jacobian = " + std::to_string(static_cast<int>(s.jacobian)) + " is neither AD nor DifferenceQuotient");
 if (s.iteration != Iteration::Newton && s.iteration != Iteration::FixedPoint)
     bad("iteration = " + std::to_string(static_cast<int>(s.iteration)) + " is neither Newton nor FixedPoint");
-#line 651 "lit/sundials.nw"
+#line 667 "lit/sundials.nw"
     if (!(std::isfinite(s.rtol) && s.rtol >= 0.0 && s.rtol < 1.0))
         bad("relative tolerance rtol = " + number(s.rtol) + " must be finite and in [0, 1)");
     if (s.rtol > 0.0 && s.rtol < 1e-15)
@@ -370,7 +357,7 @@ if (s.iteration != Iteration::Newton && s.iteration != Iteration::FixedPoint)
             " must be at least 1");
 }
 // <<Check the output request>>
-#line 690 "lit/sundials.nw"
+#line 706 "lit/sundials.nw"
 inline void check_output(const Output& out, double t0) {
     auto bad = [](const std::string& m) { throw IntegrationSetupError("verimob::integrate: " + m); };
     if (!std::isfinite(t0)) bad("initial time t0 = " + number(t0) + " is not finite");
@@ -393,7 +380,7 @@ inline void check_output(const Output& out, double t0) {
         bad("the last output time " + number(t.back()) + " must lie after t0 = " + number(t0));
 }
 // <<Check the initial state>>
-#line 753 "lit/sundials.nw"
+#line 769 "lit/sundials.nw"
 inline void check_initial_state(const Eigen::VectorXd& x0, int n) {
     if (x0.size() != n)
         throw IntegrationSetupError("verimob::integrate: initial state has " + std::to_string(x0.size()) +
@@ -404,7 +391,7 @@ inline void check_initial_state(const Eigen::VectorXd& x0, int n) {
                                         " is " + number(x0(i)));
 }
 // <<Resolve the sensitivities to indices>>
-#line 721 "lit/sundials.nw"
+#line 737 "lit/sundials.nw"
 struct ResolvedSensitivity {
     int parameter = -1;       // index into p, or -1
     int initial_state = -1;   // index into x0, or -1
@@ -435,7 +422,7 @@ resolve_sensitivities(const Sys& sys, const std::vector<SensitivityOf>& sens) {
     return {r, seeded};
 }
 // <<Own the SUNDIALS objects of one integration>>
-#line 775 "lit/sundials.nw"
+#line 791 "lit/sundials.nw"
 class Session {
 public:
     explicit Session(int n) {
@@ -467,7 +454,7 @@ public:
     void* mem = nullptr;
 };
 // <<Keep the state of the callbacks>>
-#line 820 "lit/sundials.nw"
+#line 836 "lit/sundials.nw"
 template <class Sys>
 struct Callbacks {
     const Sys& sys;
@@ -499,7 +486,7 @@ int guarded(Callbacks<Sys>& c, const char* where, double t, Body body) noexcept 
     }
 }
 // <<Keep SUNDIALS' messages>>
-#line 856 "lit/sundials.nw"
+#line 872 "lit/sundials.nw"
 template <class Sys>
 void keep_message(int error_code, const char* module, const char* function, char* msg,
     void* user) {
@@ -510,7 +497,7 @@ void keep_message(int error_code, const char* module, const char* function, char
     else c.last_message = text;
 }
 // <<Evaluate the right-hand side for CVODE>>
-#line 871 "lit/sundials.nw"
+#line 887 "lit/sundials.nw"
 inline Eigen::Map<Eigen::VectorXd> as_eigen(N_Vector v) {
     return {N_VGetArrayPointer(v), static_cast<Eigen::Index>(N_VGetLength(v))};
 }
@@ -529,7 +516,7 @@ int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
     });
 }
 // <<Differentiate the system with respect to states and seeded parameters>>
-#line 898 "lit/sundials.nw"
+#line 914 "lit/sundials.nw"
 template <class Sys>
 Eigen::MatrixXd jacobian_xp(const Callbacks<Sys>& c, const Eigen::VectorXd& x, double t,
                             bool with_parameters) {
@@ -549,7 +536,7 @@ Eigen::MatrixXd jacobian_xp(const Callbacks<Sys>& c, const Eigen::VectorXd& x, d
     return J;
 }
 // <<Evaluate the Jacobian by forward AD>>
-#line 919 "lit/sundials.nw"
+#line 935 "lit/sundials.nw"
 template <class Sys>
 int jacobian(sunrealtype t, N_Vector y, N_Vector, SUNMatrix Jac, void* user, N_Vector, N_Vector,
     N_Vector) {
@@ -562,7 +549,7 @@ int jacobian(sunrealtype t, N_Vector y, N_Vector, SUNMatrix Jac, void* user, N_V
     });
 }
 // <<Evaluate the sensitivity right-hand sides by forward AD>>
-#line 937 "lit/sundials.nw"
+#line 953 "lit/sundials.nw"
 template <class Sys>
 int sensitivity_rhs(int ns, sunrealtype t, N_Vector y, N_Vector, N_Vector* yS, N_Vector* ySdot,
     void* user,
@@ -581,7 +568,7 @@ int sensitivity_rhs(int ns, sunrealtype t, N_Vector y, N_Vector, N_Vector* yS, N
     });
 }
 // <<Map a CVODE failure to an exception>>
-#line 964 "lit/sundials.nw"
+#line 980 "lit/sundials.nw"
 inline std::string flag_name(int flag) {
     char* s = CVodeGetReturnFlagName(flag);
     std::string r = s ? s : "unknown flag";
@@ -612,11 +599,11 @@ inline void check_flag(int flag, const char* call) {
     if (flag < 0)
         throw std::runtime_error(std::string("verimob::integrate: ") + call + " failed: " + flag_name(flag));
 }
-#line 89 "lit/sundials.nw"
+#line 90 "lit/sundials.nw"
 }  // namespace cvode_detail
 
 // <<Integrate an ODE system with CVODES>>
-#line 1175 "lit/sundials.nw"
+#line 1191 "lit/sundials.nw"
 template <class Sys>
 Trajectory integrate(const Sys& sys, const Eigen::VectorXd& x0, double t0, const Output& out,
                      const CvodeSettings& settings = {},
@@ -638,7 +625,7 @@ Trajectory integrate(const Sys& sys, const Eigen::VectorXd& x0, double t0, const
     s.y_out = N_VClone(s.y);
     
 // <<Set CVODE up for the system>>
-#line 1005 "lit/sundials.nw"
+#line 1021 "lit/sundials.nw"
 s.mem = CVodeCreate(settings.method == Method::Adams ? CV_ADAMS : CV_BDF, s.ctx);
 if (!s.mem) throw std::runtime_error("verimob::integrate: CVodeCreate failed");
 as_eigen(s.y) = x0;
@@ -668,10 +655,10 @@ if (settings.iteration == Iteration::Newton) {
     if (!s.nls) throw std::runtime_error("verimob::integrate: cannot create the fixed-point solver");
     check_flag(CVodeSetNonlinearSolver(s.mem, s.nls), "CVodeSetNonlinearSolver");
 }
-#line 1195 "lit/sundials.nw"
+#line 1211 "lit/sundials.nw"
     
 // <<Set up the forward sensitivities>>
-#line 1045 "lit/sundials.nw"
+#line 1061 "lit/sundials.nw"
 if (ns > 0) {
     s.ns = ns;
     s.yS = N_VCloneVectorArray(ns, s.y);
@@ -694,10 +681,10 @@ if (ns > 0) {
             "CVodeSetNonlinearSolverSensStg");
     }
 }
-#line 1196 "lit/sundials.nw"
+#line 1212 "lit/sundials.nw"
     
 // <<Record outputs and dense pieces>>
-#line 1117 "lit/sundials.nw"
+#line 1133 "lit/sundials.nw"
 auto sens_matrix = [&](N_Vector* v) {
     Eigen::MatrixXd S(n, ns);
     for (int j = 0; j < ns; ++j) S.col(j) = as_eigen(v[j]);
@@ -726,10 +713,10 @@ auto record_dense = [&](double tn) {
     }
     traj.dense.append(std::move(piece));
 };
-#line 1197 "lit/sundials.nw"
+#line 1213 "lit/sundials.nw"
     
 // <<Step to the end, recording the outputs>>
-#line 1082 "lit/sundials.nw"
+#line 1098 "lit/sundials.nw"
 std::size_t next = 0;                                // next requested output
 const auto& times = out.times();
 if (out.is_every_step() || times.front() == t0) {
@@ -757,10 +744,10 @@ while (t < t_end) {
         record(times[next], s.y_out, s.yS_out);
     }
 }
-#line 1198 "lit/sundials.nw"
+#line 1214 "lit/sundials.nw"
     
 // <<Collect the statistics of the integration>>
-#line 1151 "lit/sundials.nw"
+#line 1167 "lit/sundials.nw"
 CvodeStatistics& st = traj.stats;
 CVodeGetNumSteps(s.mem, &st.steps);
 CVodeGetNumRhsEvals(s.mem, &st.rhs_evals);
@@ -776,11 +763,11 @@ if (settings.iteration == Iteration::Newton) {
 }
 if (ns > 0) CVodeGetSensNumRhsEvals(s.mem, &st.sensitivity_rhs_evals);
 traj.warnings = cb.warnings;
-#line 1199 "lit/sundials.nw"
+#line 1215 "lit/sundials.nw"
     return traj;
 }
 // <<Compute the reference uncertainty>>
-#line 1213 "lit/sundials.nw"
+#line 1229 "lit/sundials.nw"
 inline Interval reference_uncertainty(const Trajectory& tr, std::size_t k, int i,
                                       const std::vector<Interval>& p) {
     if (tr.s.empty() || p.size() != tr.sensitivity_labels.size())
@@ -799,5 +786,5 @@ inline Interval linearized_range(const Trajectory& tr, std::size_t k, int i,
     for (const auto& pj : p) centred.push_back(pj - mid(pj));
     return Interval(tr.x[k](i)) + reference_uncertainty(tr, k, i, centred);
 }
-#line 93 "lit/sundials.nw"
+#line 94 "lit/sundials.nw"
 }  // namespace verimob

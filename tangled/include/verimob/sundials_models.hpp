@@ -1,5 +1,5 @@
 // Tangled from lit/sundials.nw by notangle; do not edit: edit lit/sundials.nw and run make tangle.
-#line 100 "lit/sundials.nw"
+#line 101 "lit/sundials.nw"
 // verimob/sundials_models.hpp — the mechanical models of the book as ODE systems for CVODES.
 #pragma once
 #include "verimob/mobile_names.hpp"
@@ -8,13 +8,13 @@
 
 namespace verimob {
 // <<Make an ODE system from a model family>>
-#line 1243 "lit/sundials.nw"
+#line 1259 "lit/sundials.nw"
 template <template <class> class Model, class Params>
 auto ode_system(const ModelFamily<Model, Params>& family) {
     return ode_system(family, family.state_names());
 }
 // <<Define a mechanical model with differentiable parameters>>
-#line 1263 "lit/sundials.nw"
+#line 1279 "lit/sundials.nw"
 template <class Build>
 struct MechanicalModel {
     Build build;       // build(const VectorX<U>& p) -> MechanicalSystem<U>
@@ -32,7 +32,7 @@ auto mechanical_system(Build build, std::vector<std::string> state_names,
                                              std::move(state_names), std::move(parameters));
 }
 // <<Build the double pendulum of Fig. 3 from a parameter vector>>
-#line 1287 "lit/sundials.nw"
+#line 1303 "lit/sundials.nw"
 template <class t>
 TMoMechanicalSystem<t> double_pendulum_chain(const VectorX<t>& p) {     // p = (m1, m2, l1, l2, g)
     return double_pendulum_chain(p(0), p(1), p(2), p(3), p(4));
@@ -46,5 +46,5 @@ inline auto double_pendulum_system(const DoublePendulumParams& d = {}) {
                                  {"l2", mid(d.l2)},
                               {"g", mid(d.g)}});
 }
-#line 110 "lit/sundials.nw"
+#line 111 "lit/sundials.nw"
 }  // namespace verimob
