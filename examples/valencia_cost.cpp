@@ -1,5 +1,5 @@
 // Tangled from lit/valencia.nw by notangle; do not edit: edit lit/valencia.nw and run make tangle.
-#line 1706 "lit/valencia.nw"
+#line 1912 "lit/valencia.nw"
 // The ValEncIA solver on the paper's pendulum: break-down and CPU against its settings (lit/valencia.nw).
 #include <algorithm>
 #include <cstdio>
@@ -33,12 +33,17 @@ int main(int argc, char** argv) {
     };
     row("defaults (exponential)", "defaults", [](ValenciaOptions&) {});
     row("plain propagation", "plain", [](ValenciaOptions& o) { o.propagation = ErrorPropagation::Plain; });
-    row("Jacobian over the whole step", "time1", [](ValenciaOptions& o) { o.jacobian_time_pieces = 1; });
-    row("16 time pieces", "time16", [](ValenciaOptions& o) { o.jacobian_time_pieces = 16; });
-    row("contraction 0.25", "c025", [](ValenciaOptions& o) { o.contraction = 0.25; });
-    row("contraction 0.75", "c075", [](ValenciaOptions& o) { o.contraction = 0.75; });
+    row("one time piece", "time1", [](ValenciaOptions& o) { o.jacobian_time_pieces = 1; });
+    row("8 time pieces", "time8", [](ValenciaOptions& o) { o.jacobian_time_pieces = 8; });
+    row("the initial box in one piece", "set1", [](ValenciaOptions& o) { o.jacobian_pieces = 1; });
+    row("the initial box in 4 pieces", "set4", [](ValenciaOptions& o) { o.jacobian_pieces = 4; });
+    row("one piece of either kind", "pieces1", [](ValenciaOptions& o) { o.jacobian_pieces = o.jacobian_time_pieces = 1; });
+    row("contraction 0.1", "c01", [](ValenciaOptions& o) { o.contraction = 0.1; });
+    row("contraction 0.9", "c09", [](ValenciaOptions& o) { o.contraction = 0.9; });
     row("growth 1.25", "g125", [](ValenciaOptions& o) { o.growth = 1.25; });
     row("degree 8", "q8", [](ValenciaOptions& o) { o.order = 8; });
     row("degree 16", "q16", [](ValenciaOptions& o) { o.order = 16; });
     row("QR basis of the errors", "qr", [](ValenciaOptions& o) { o.basis = BasisKind::QR; });
+    row("wrap fraction 0.1", "wrap1", [](ValenciaOptions& o) { o.wrap_fraction = 0.1; });
+    row("wrap fraction 0.001", "wrap001", [](ValenciaOptions& o) { o.wrap_fraction = 1e-3; });
 }
