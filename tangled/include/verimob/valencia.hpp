@@ -410,6 +410,7 @@ IVector Pend = a.back().template cast<Interval>();
 for (int i = o_.order - 1; i >= 0; --i) Pend = (Pend * hI + a[static_cast<std::size_t>(i)].template cast<Interval>()).eval();
 const IVector plain = Pend + ek + hI * IVector(D + J * E);
 State next = s;
+std::optional<Transport> kept;                 // the exponential transport, kept for the dense output
 if (o_.propagation == ErrorPropagation::Plain) {
     next.c = mid(plain);
     next.C.setZero();
@@ -419,8 +420,9 @@ if (o_.propagation == ErrorPropagation::Plain) {
 } else {
     
 // <<Carry the error by the exponential of the midpoint Jacobian>>
-#line 955 "lit/valencia.nw"
-const Transport tr = transport(s, shift, H, hI, D, *range);
+#line 956 "lit/valencia.nw"
+kept = transport(s, shift, H, hI, D, *range);
+const Transport& tr = *kept;
 const IVector centre = Pend + tr.v.back() + tr.M.back() * shift;
 const IMatrix SC = tr.M.back() * s.C.template cast<Interval>(), SA = tr.M.back() * s.A.template cast<Interval>();
 const IVector direct = centre + SC * s.r0 + SA * s.r;
@@ -433,10 +435,10 @@ next.A = basis.A;
 next.box = intersect_or_first(direct, IVector(next.c.template cast<Interval>() + next.C.template cast<Interval>() * s.r0 +
                                               next.A.template cast<Interval>() * next.r));
 // <<Intersect with the plain enclosure if the point stays inside>>
-#line 977 "lit/valencia.nw"
+#line 979 "lit/valencia.nw"
 const IVector both = intersect_or_first(next.box, plain);
 if (contains(both, next.c)) next.box = both;
-#line 945 "lit/valencia.nw"
+#line 946 "lit/valencia.nw"
 }
 IVector range_box(n);
 {
@@ -448,9 +450,7 @@ IVector range_box(n);
     IvpStep out{s.t, t1, next.box, range_box, {}};
     
 // <<Keep what the ValEncIA dense output needs>>
-#line 988 "lit/valencia.nw"
-std::optional<Transport> kept;
-if (o_.propagation == ErrorPropagation::Exponential) kept = transport(s, shift, H, hI, D, *range);
+#line 990 "lit/valencia.nw"
 out.inside = [a, ek, D, J, E, shift, old = s, range_box, kept, q = o_.order](double t) {
     const Interval tau = Interval(t) - Interval(old.t);
     IVector Pt = a.back().template cast<Interval>();
