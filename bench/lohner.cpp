@@ -1,5 +1,5 @@
 // Tangled from lit/lohner.nw by notangle; do not edit: edit lit/lohner.nw and run make tangle.
-#line 1517 "lit/lohner.nw"
+#line 1529 "lit/lohner.nw"
 // make bench: the Lohner solver on the paper's double pendulum, every remedy and split.
 #include <chrono>
 #include <cstdio>
@@ -48,6 +48,7 @@ int main(int argc, char** argv) {
     row("formula, one Jacobian box", formula, whole);
     row("formula, QR errors, one box", formula, classic);
     row("transmission elements", elements);
+    row("elements, untraced", elements.untraced());
     row("elements, one Jacobian box", elements, whole);
     row("elements, QR errors, one box", elements, classic);
     split("formula, factored det", formula, 64, 64);

@@ -1,5 +1,5 @@
 // Tangled from lit/tmivp.nw by notangle; do not edit: edit lit/tmivp.nw and run make tangle.
-#line 1850 "lit/tmivp.nw"
+#line 1855 "lit/tmivp.nw"
 // make bench: the Taylor-model IVP solver on the paper's double pendulum.
 #include <chrono>
 #include <cstdio>
@@ -12,7 +12,7 @@ static IVector initial_box() {
     return paper_initial_box();             // models/double_pendulum.hpp
 }
 // <<Run the solver at one order>>
-#line 1886 "lit/tmivp.nw"
+#line 1891 "lit/tmivp.nw"
 template <class Fn>
 static void run_order(const char* label, const Fn& f, int order, const TaylorModelIvpOptions& rc, int q = 4,
                       bool ldb = true) {
@@ -32,7 +32,7 @@ static void run_order(const char* label, const Fn& f, int order, const TaylorMod
     std::printf("  (%.1f s)\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
 }
 
-#line 1863 "lit/tmivp.nw"
+#line 1868 "lit/tmivp.nw"
 int main(int argc, char** argv) {
     const bool full = argc > 1 && std::string(argv[1]) == "--full";
     std::printf("Taylor-model solver on the transmission-element model:\n");

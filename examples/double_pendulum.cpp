@@ -1,5 +1,5 @@
 // Tangled from lit/mechanics.nw by notangle; do not edit: edit lit/mechanics.nw and run make tangle.
-#line 2253 "lit/mechanics.nw"
+#line 2273 "lit/mechanics.nw"
 // examples/double_pendulum.cpp — the paper's Fig. 3 model in double and in intervals.
 #include <cstdio>
 #include <fstream>
@@ -11,13 +11,13 @@ int main() {
     const ModelFamily<DoublePendulum, DoublePendulumParams> family;
     
 // <<Enter the paper's initial state>>
-#line 2269 "lit/mechanics.nw"
+#line 2289 "lit/mechanics.nw"
 const IVector x0 = paper_initial_box();
 Eigen::VectorXd x = paper_nominal_state();
-#line 2263 "lit/mechanics.nw"
+#line 2283 "lit/mechanics.nw"
     
 // <<Evaluate the right-hand side in double and in intervals>>
-#line 2274 "lit/mechanics.nw"
+#line 2294 "lit/mechanics.nw"
 const Eigen::VectorXd f = family(x, 0.0);
 const IVector fi = family(x0, Interval(0.0));
 const IVector fm = mean_value_enclosure(family, x0, Interval(0.0));
@@ -37,10 +37,10 @@ for (int i = 0; i < 4; ++i) {
         return 1;
     }
 }
-#line 2264 "lit/mechanics.nw"
+#line 2284 "lit/mechanics.nw"
     
 // <<Simulate the nominal pendulum and write its trajectory>>
-#line 2296 "lit/mechanics.nw"
+#line 2316 "lit/mechanics.nw"
 const DoublePendulumParams& p = family.params();
 const auto energy = [&](const Eigen::VectorXd& s) {
     return double_pendulum_energy(s(0), s(1), s(2), s(3), mid(p.m1), mid(p.m2), mid(p.l1), mid(p.l2), mid(p.g));
@@ -62,5 +62,5 @@ for (int i = 0; i <= 2000; ++i) {
 }
 std::printf("RK4, h = 1e-3, 2 s: psi1(2) = %.10f, max energy drift %.2e (E0 = %.6f)\n", x(0), drift, E0);
 std::printf("wrote rhs.csv and trajectory.csv\n");
-#line 2265 "lit/mechanics.nw"
+#line 2285 "lit/mechanics.nw"
 }

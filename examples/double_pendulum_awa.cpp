@@ -1,5 +1,5 @@
 // Tangled from lit/lohner.nw by notangle; do not edit: edit lit/lohner.nw and run make tangle.
-#line 1259 "lit/lohner.nw"
+#line 1262 "lit/lohner.nw"
 // The paper's Sec. 2.4: the double pendulum with an uncertain initial angle, Lohner's method.
 #include "verimob/lohner.hpp"
 #include "support/paper_runs.hpp"
@@ -7,7 +7,7 @@ using namespace verimob;
 
 namespace {
 // <<Run one model and collect its Table 2 figures>>
-#line 1292 "lit/lohner.nw"
+#line 1296 "lit/lohner.nw"
 using Row = verimob::book::Table2Row;
 
 template <class Fn>
@@ -27,7 +27,7 @@ Row run(const std::string& label, const std::string& csv, const Fn& f, LohnerOpt
     return row;
 }
 // <<Write the figures of a run for the book>>
-#line 1351 "lit/lohner.nw"
+#line 1356 "lit/lohner.nw"
 void write_values(verimob::book::BookValues& v, const std::string& key, const Row& r) {
     v.number(key + "-breakdown", r.breakdown, "%.3f");
     v.number(key + "-cpu-ms", 1000.0 * r.cpu_04, "%.2g");
@@ -36,7 +36,7 @@ void write_values(verimob::book::BookValues& v, const std::string& key, const Ro
     v.text(key + "-status", r.status);
 }
 // <<Integrate the split initial box and write its row>>
-#line 1361 "lit/lohner.nw"
+#line 1366 "lit/lohner.nw"
 template <class Fn>
 void split_row(verimob::book::BookValues& v, std::ofstream& tex, const std::string& key,
                const std::string& label, const Fn& f, int pieces, int initial) {
@@ -52,7 +52,7 @@ void split_row(verimob::book::BookValues& v, std::ofstream& tex, const std::stri
     v.number("split-" + key + "-pieces", double(r.pieces.size()), "%.0f");
 }
 // <<Bound the true spread from below by sampled point solutions>>
-#line 1385 "lit/lohner.nw"
+#line 1390 "lit/lohner.nw"
 template <class Fn>
 void write_sampled_spread(verimob::book::BookValues& v, const Fn& f) {
     LohnerOptions options;
@@ -73,7 +73,7 @@ void write_sampled_spread(verimob::book::BookValues& v, const Fn& f) {
         v.number(t < 0.5 ? "spread-04" : "spread-1", max_lo - min_hi, "%.3g");
     }
 }
-#line 1269 "lit/lohner.nw"
+#line 1272 "lit/lohner.nw"
 }  // namespace
 
 int main() {
@@ -89,10 +89,11 @@ int main() {
             DoublePendulumFormula{DoublePendulumParams{}, DeterminantForm::Expanded}),
         run("elements, one Jacobian box", "awa_elements_whole.csv", elements, whole),
         run("elements, QR errors, one box", "awa_elements_classic.csv", elements, classic),
+        run("elements, untraced", "awa_elements_untraced.csv", elements.untraced()),
     };
     
 // <<Print and write the Table 2 comparison>>
-#line 1313 "lit/lohner.nw"
+#line 1317 "lit/lohner.nw"
 std::printf("%-24s %10s %10s %6s %10s %10s %10s %10s  %s\n", "Lohner (order 20)", "break-down",
             "CPU[0,.4]", "steps", "w(0.1)", "w(0.2)", "w(0.3)", "w(0.4)", "status");
 std::printf("%-24s %10.3f %10s %6s %10s %10s %10s %10s\n", "paper (SMARTMOBILE)", 0.420, "5 s", "-", "-",
@@ -110,17 +111,18 @@ for (const Row& r : rows) {
     }
     tex << " \\\\\n";
 }
-#line 1286 "lit/lohner.nw"
+#line 1290 "lit/lohner.nw"
     
 // <<Write the figures of every run for the book>>
-#line 1340 "lit/lohner.nw"
+#line 1344 "lit/lohner.nw"
 verimob::book::BookValues values("double_pendulum_awa");
-const char* keys[] = {"elements", "formula", "formula-expanded", "elements-whole", "elements-classic"};
-for (int i = 0; i < 5; ++i) write_values(values, keys[i], rows[i]);
+const char* keys[] = {"elements", "formula", "formula-expanded", "elements-whole", "elements-classic",
+                      "elements-untraced"};
+for (int i = 0; i < 6; ++i) write_values(values, keys[i], rows[i]);
 write_values(values, "formula-whole", run("formula, one Jacobian box", "awa_formula_whole.csv", formula, whole));
 write_values(values, "formula-classic", run("formula, QR errors, one box", "awa_formula_classic.csv", formula, classic));
 std::ofstream split_tex("split.tex");
 split_row(values, split_tex, "uniform", "formula, 64 uniform pieces", formula, 64, 64);
 write_sampled_spread(values, formula);
-#line 1287 "lit/lohner.nw"
+#line 1291 "lit/lohner.nw"
 }

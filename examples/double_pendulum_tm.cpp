@@ -7,7 +7,7 @@ using namespace verimob;
 
 namespace {
 // <<Run the Taylor-model solver and collect its Table 2 figures>>
-#line 1557 "lit/tmivp.nw"
+#line 1558 "lit/tmivp.nw"
 using Row = verimob::book::Table2Row;
 
 template <class Fn>
@@ -27,7 +27,7 @@ Row run(const std::string& label, const std::string& csv, const Fn& f, int piece
     return row;
 }
 // <<Write the figures of a Taylor-model run for the book>>
-#line 1618 "lit/tmivp.nw"
+#line 1619 "lit/tmivp.nw"
 void write_values(verimob::book::BookValues& v, const std::string& key, const Row& r) {
     v.number(key + "-breakdown", r.breakdown, "%.3f");
     v.number(key + "-cpu", r.cpu_04, "%.2g");
@@ -35,7 +35,7 @@ void write_values(verimob::book::BookValues& v, const std::string& key, const Ro
     v.number(key + "-w04", r.width[3], "%.3g");
 }
 // <<Run the solver against its order and its remainder control>>
-#line 1635 "lit/tmivp.nw"
+#line 1636 "lit/tmivp.nw"
 template <class Fn>
 void write_order_rows(verimob::book::BookValues& v, const Fn& f, const Row& qr12, const Row& plain12) {
     std::ofstream tex("orders.tex");
@@ -60,7 +60,7 @@ void write_order_rows(verimob::book::BookValues& v, const Fn& f, const Row& qr12
     line(12, TaylorModelIvpOptions{}.tolerance, qr12, plain12);
 }
 // <<Run the solver against the order of the flow's Jacobian>>
-#line 1665 "lit/tmivp.nw"
+#line 1666 "lit/tmivp.nw"
 template <class Fn>
 void write_jacobian_order_rows(verimob::book::BookValues& v, const Fn& f, const Row& q4) {
     std::string head = "$q$", breakdown = "break-down", cpu = "CPU $[0,0.4]$";
@@ -92,10 +92,11 @@ int main() {
         run("elements, interval rem.", "tm_elements_interval.csv", elements, 1, plain),
         run("formula, interval rem.", "tm_formula_interval.csv", formula, 1, plain),
         run("elements, interval, 2 pieces", "tm_elements_interval_split.csv", elements, 2, plain),
+        run("elements, QR, untraced", "tm_elements_untraced.csv", elements.untraced(), 1, qr),
     };
     
 // <<Print and write the Taylor-model rows of Table 2>>
-#line 1578 "lit/tmivp.nw"
+#line 1579 "lit/tmivp.nw"
 std::printf("%-30s %10s %10s %6s %10s %10s %10s %10s  %s\n", "TMoRiOT (ours, order 12)", "break-down",
             "CPU[0,.4]", "steps", "w(0.1)", "w(0.2)", "w(0.3)", "w(0.4)", "status");
 std::ofstream tex("table.tex");
@@ -108,14 +109,14 @@ for (const Row& r : rows) {
                   r.width[3]);
     tex << line;
 }
-#line 1546 "lit/tmivp.nw"
+#line 1547 "lit/tmivp.nw"
     
 // <<Write the figures of every Taylor-model run for the book>>
-#line 1598 "lit/tmivp.nw"
+#line 1599 "lit/tmivp.nw"
 verimob::book::BookValues values("double_pendulum_tm");
 const char* keys[] = {"elements", "formula", "elements-split", "formula-split",
-                      "elements-interval", "formula-interval", "elements-interval-split"};
-for (int i = 0; i < 7; ++i) write_values(values, keys[i], rows[i]);
+                      "elements-interval", "formula-interval", "elements-interval-split", "elements-untraced"};
+for (int i = 0; i < 8; ++i) write_values(values, keys[i], rows[i]);
 {
     const IvpResult r = TaylorModelIntegrator(elements, qr).integrate(paper_initial_box(), 0.0, 1.0, double_pendulum_state_names());
     values.number("elements-w1", width(r.at(1.0)(0)), "%.4g");
@@ -129,5 +130,5 @@ order16.order = 16;
 write_values(values, "formula-order16", run("formula, order 16", "tm_formula_order16.csv", formula, 1, order16));
 write_order_rows(values, elements, rows[0], rows[4]);
 write_jacobian_order_rows(values, formula, rows[1]);
-#line 1547 "lit/tmivp.nw"
+#line 1548 "lit/tmivp.nw"
 }

@@ -35,14 +35,14 @@ template <class t> TMoMechanicalSystem<t> cart_pendulum_chain(const CartPendulum
     return TMoMechanicalSystem<t>(q, chain, K0, zAxis, c(p.g));
 }
 // <<Wrap the chain as a model of every arithmetic>>
-#line 126 "lit/guide.nw"
+#line 131 "lit/guide.nw"
 template <class t> struct CartPendulum {
     explicit CartPendulum(const CartPendulumParams& p = {}) : system(cart_pendulum_chain<t>(p)) {}
     const TMoMechanicalSystem<t> system;
 };
 using CartPendulumModel = ModelFamily<CartPendulum, CartPendulumParams>;
 // <<Enter the initial boxes of the cart--pendulum>>
-#line 138 "lit/guide.nw"
+#line 143 "lit/guide.nw"
 inline IVector nominal_box() {
     IVector x0(4);
     x0 << Interval("0.1"), Interval("0.8"), Interval(0.0), Interval(0.0);

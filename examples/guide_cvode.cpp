@@ -1,5 +1,5 @@
 // Tangled from lit/guide.nw by notangle; do not edit: edit lit/guide.nw and run make tangle.
-#line 345 "lit/guide.nw"
+#line 350 "lit/guide.nw"
 // examples/guide_cvode.cpp — the cart-pendulum in double with CVODES (lit/guide.nw).
 #include <cstdio>
 #include "verimob/sundials_models.hpp"
@@ -12,7 +12,7 @@ int main() {
     verimob::book::BookValues values("guide_cvode");
     
 // <<Simulate the nominal cart--pendulum with CVODES>>
-#line 309 "lit/guide.nw"
+#line 314 "lit/guide.nw"
 const CartPendulumModel model;
 const auto sys = ode_system(model);
 CvodeSettings settings;
@@ -24,10 +24,10 @@ std::printf("CVODES, BDF, rtol = atol = 1e-10, t in [0, 10]: %ld steps, %ld rhs 
             run.stats.steps, run.stats.rhs_evals, run.stats.jacobian_evals);
 values.number("steps", double(run.stats.steps), "%.0f");
 values.number("rhs", double(run.stats.rhs_evals), "%.0f");
-#line 356 "lit/guide.nw"
+#line 361 "lit/guide.nw"
     
 // <<Follow the energy along the nominal run>>
-#line 329 "lit/guide.nw"
+#line 334 "lit/guide.nw"
 auto energy = [](const Eigen::VectorXd& x) {
     const double mc = 2.0, mp = 0.5, L = 0.5, k = 20.0, g = 9.81;
     const double s = x(0), th = x(1), sd = x(2), thd = x(3);
@@ -41,5 +41,5 @@ std::printf("energy %.6f J at t = 0, %.6f J at t = 10; largest rise %.2e J\n", e
 values.number("energy-start", energy(run.x.front()), "%.4f");
 values.number("energy-end", energy(run.x.back()), "%.4f");
 values.number("energy-rise", rise, "%.1e");
-#line 357 "lit/guide.nw"
+#line 362 "lit/guide.nw"
 }

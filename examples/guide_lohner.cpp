@@ -1,5 +1,5 @@
 // Tangled from lit/guide.nw by notangle; do not edit: edit lit/guide.nw and run make tangle.
-#line 518 "lit/guide.nw"
+#line 523 "lit/guide.nw"
 // examples/guide_lohner.cpp — the cart-pendulum with Lohner's method (lit/guide.nw).
 #include <cstdio>
 #include <fstream>
@@ -14,19 +14,19 @@ int main() {
     verimob::book::BookValues values("guide_lohner");
     
 // <<Integrate the point box and the narrow box with the Lohner solver>>
-#line 400 "lit/guide.nw"
+#line 405 "lit/guide.nw"
 const CartPendulumModel model;
 LohnerOptions options;
 options.stop_at = {1.0, 2.0};
 const LohnerIntegrator<CartPendulumModel> solver(model, options);
 const IvpResult point = solver.integrate(nominal_box(), 0.0, 3.0, state_names());
 const IvpResult narrow = solver.integrate(narrow_box(), 0.0, 3.0, state_names());
-#line 531 "lit/guide.nw"
+#line 536 "lit/guide.nw"
     keep(values, "point", point, "lohner_point.csv", "widths_point.csv");
     keep(values, "narrow", narrow, "lohner_narrow.csv", "widths_narrow.csv");
     
 // <<Compare the enclosures with CVODES at the step ends>>
-#line 464 "lit/guide.nw"
+#line 469 "lit/guide.nw"
 auto cvodes_at_ends = [&](const IvpResult& r) {
     std::vector<double> ends;
     for (const IvpStep& step : r.steps) ends.push_back(step.t1);
@@ -46,15 +46,15 @@ std::printf("CVODES inside %zu of %zu narrow step-end boxes; largest distance fr
             inside, narrow.steps.size(), distance);
 values.number("inside", double(inside), "%.0f");
 values.number("distance", distance, "%.1e");
-#line 534 "lit/guide.nw"
+#line 539 "lit/guide.nw"
     
 // <<Write the widths of the angle at the chosen times>>
-#line 490 "lit/guide.nw"
+#line 495 "lit/guide.nw"
 values.number("point-width-end", width(point.steps.back().enclosure(1)), "%.1e");
 for (const double t : {1.0, 2.0}) {
     const std::string key = "narrow-width-" + std::to_string(int(t));
     if (t <= narrow.t_reached) values.number(key, width(narrow.at(t)(1)), "%.2g");
     else values.text(key, "--");
 }
-#line 535 "lit/guide.nw"
+#line 540 "lit/guide.nw"
 }

@@ -1,5 +1,5 @@
 // Tangled from lit/guide.nw by notangle; do not edit: edit lit/guide.nw and run make tangle.
-#line 502 "lit/guide.nw"
+#line 507 "lit/guide.nw"
 // examples/guide_reading.hpp — how the guide's examples read and write a verified run (lit/guide.nw).
 #pragma once
 #include <cstdio>
@@ -10,7 +10,7 @@
 
 namespace verimob::guide {
 // <<Read how far a verified run came>>
-#line 416 "lit/guide.nw"
+#line 421 "lit/guide.nw"
 inline void report(verimob::book::BookValues& values, const std::string& key, const IvpResult& r) {
     if (r.completed())
         std::printf("%s: completed, verified on [0, %g] in %zu steps, %.3f s CPU\n", key.c_str(), r.t_reached,
@@ -24,7 +24,7 @@ inline void report(verimob::book::BookValues& values, const std::string& key, co
     values.number(std::string(key) + "-cpu", r.cpu_seconds, "%.2f");
 }
 // <<Write the widths of the angle's enclosure>>
-#line 434 "lit/guide.nw"
+#line 439 "lit/guide.nw"
 inline void write_angle_widths(const verimob::IvpResult& r, const std::string& path) {
     std::ofstream out(path);
     out << "t,width\n";
@@ -33,12 +33,12 @@ inline void write_angle_widths(const verimob::IvpResult& r, const std::string& p
         out << step.t1 << ',' << verimob::width(step.enclosure(1)) << '\n';
 }
 // <<Keep a verified run: its CSV file, its widths and its figures>>
-#line 448 "lit/guide.nw"
+#line 453 "lit/guide.nw"
 inline void keep(verimob::book::BookValues& values, const std::string& key, const IvpResult& r,
                  const std::string& csv, const std::string& widths_csv) {
     r.write_csv(csv);
     write_angle_widths(r, widths_csv);
     report(values, key, r);
 }
-#line 514 "lit/guide.nw"
+#line 519 "lit/guide.nw"
 }  // namespace verimob::guide

@@ -1,5 +1,5 @@
 // Tangled from lit/guide.nw by notangle; do not edit: edit lit/guide.nw and run make tangle.
-#line 640 "lit/guide.nw"
+#line 645 "lit/guide.nw"
 // examples/guide_tm.cpp — the cart-pendulum with a wide box: Taylor models against Lohner (lit/guide.nw).
 #include <cstdio>
 #include <fstream>
@@ -13,7 +13,7 @@ using namespace verimob::guide;
 
 namespace {
 // <<Sample the spread of the angle at the end over a box>>
-#line 608 "lit/guide.nw"
+#line 613 "lit/guide.nw"
 double sampled_spread(const verimob::IVector& box, double t_end, int samples) {
     using namespace verimob;
     const auto sys = ode_system(guide::CartPendulumModel{});
@@ -31,25 +31,25 @@ double sampled_spread(const verimob::IVector& box, double t_end, int samples) {
     }
     return hi - lo;
 }
-#line 653 "lit/guide.nw"
+#line 658 "lit/guide.nw"
 }  // namespace
 
 int main() {
     verimob::book::BookValues values("guide_tm");
     
 // <<Integrate the wide box with Taylor models and with the Lohner solver>>
-#line 594 "lit/guide.nw"
+#line 599 "lit/guide.nw"
 const CartPendulumModel model;
 const TaylorModelIntegrator<CartPendulumModel> tm_solver(model);
 const LohnerIntegrator<CartPendulumModel> lohner_solver(model);
 const IvpResult tm = tm_solver.integrate(wide_box(), 0.0, 3.0, state_names());
 const IvpResult lohner = lohner_solver.integrate(wide_box(), 0.0, 3.0, state_names());
-#line 658 "lit/guide.nw"
+#line 663 "lit/guide.nw"
     keep(values, "tm", tm, "tm_wide.csv", "widths_tm.csv");
     keep(values, "lohner", lohner, "lohner_wide.csv", "widths_lohner.csv");
     
 // <<Compare the Taylor-model enclosure with the true spread>>
-#line 628 "lit/guide.nw"
+#line 633 "lit/guide.nw"
 const double spread = sampled_spread(wide_box(), 3.0, 41);
 std::printf("spread of theta(3) over 41 samples of the wide box: %.4g rad\n", spread);
 values.number("spread", spread, "%.3g");
@@ -59,5 +59,5 @@ if (tm.completed()) {
     values.number("width-end", w, "%.3g");
     values.number("ratio", w / spread, "%.2f");
 }
-#line 661 "lit/guide.nw"
+#line 666 "lit/guide.nw"
 }

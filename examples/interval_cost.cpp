@@ -1,10 +1,10 @@
 // Tangled from lit/interval.nw by notangle; do not edit: edit lit/interval.nw and run make tangle.
-#line 3090 "lit/interval.nw"
+#line 3579 "lit/interval.nw"
 // examples/interval_cost: the interval benchmark with a tenth of the repetitions, for the book.
 #include "support/book_values.hpp"
 long work_divisor = 10;                               // 1 with --full (make bench)
 // <<Compare the interval operations with Boost's fesetround policy>>
-#line 2953 "lit/interval.nw"
+#line 3434 "lit/interval.nw"
 #include <chrono>
 #include <cstdio>
 #include <random>
@@ -17,7 +17,7 @@ using StdInterval = boost::numeric::interval<
     double, bil::policies<bil::save_state<bil::rounded_arith_std<double>>, bil::checking_base<double>>>;
 
 // <<Time a kernel in nanoseconds per operation>>
-#line 2970 "lit/interval.nw"
+#line 3451 "lit/interval.nw"
 template <class Body> double ns_per_op(long ops, Body body) {     // best of five runs
     double best = HUGE_VAL;
     for (int run = 0; run < 5; ++run) {
@@ -33,14 +33,22 @@ void report(const char* name, double ours, double theirs) {
 }
 volatile double seed_a = 1.0, seed_b = 0.999;
 // <<Define the interval benchmark kernels>>
-#line 2987 "lit/interval.nw"
-template <class I> double chain(int op) {
+#line 3468 "lit/interval.nw"
+template <class I> double chain(int op, bool in_scope = false) {
     const long n = 1'000'000 / work_divisor;
     const double sa = seed_b, sb = seed_b;                 // a and b thin, near each other
     I a(sa, sa + 1e-15), b(sb, sb + 1e-15), c(0.5);
-    const double t = ns_per_op(n, [&] {
+    const auto loop = [&] {
         for (long i = 0; i < n; ++i)
             c = op == 0 ? c + b - a : op == 1 ? c * b / a : c / b * a;
+    };
+    const double t = ns_per_op(n, [&] {
+        if (in_scope) {                                  // MXCSR holds round-up already
+            const UpwardScope scope;
+            loop();
+        } else {
+            loop();
+        }
     });
     if (c.lower() > 1.0) std::printf("unexpected result\n");
     return t / 2.0;
@@ -132,7 +140,7 @@ template <class Sine> double sine(Sine f, long reps) {
     return t;
 }
 
-#line 3095 "lit/interval.nw"
+#line 3584 "lit/interval.nw"
 int main(int argc, char** argv) {
     if (argc > 1 && std::string(argv[1]) == "--full") work_divisor = 1;
     verimob::book::BookValues v("interval_cost");
@@ -146,6 +154,11 @@ int main(int argc, char** argv) {
     both("add", "add chain", chain<Interval>(0), chain<StdInterval>(0));
     both("mul", "mul chain", chain<Interval>(1), chain<StdInterval>(1));
     both("div", "div chain", chain<Interval>(2), chain<StdInterval>(2));
+    const double add_scope = chain<Interval>(0, true), mul_scope = chain<Interval>(1, true);
+    report("add chain, in scope", add_scope, -1.0);
+    report("mul chain, in scope", mul_scope, -1.0);
+    v.number("add-scope", add_scope, add_scope < 10.0 ? "%.1f" : "%.0f");
+    v.number("mul-scope", mul_scope, mul_scope < 10.0 ? "%.1f" : "%.0f");
     both("conv", "sum of 21 products", convolution<Interval>(), convolution<StdInterval>());
     const double mv = matvec();
     const double sn = sine([](const Interval& x) { return sin(x); }, 2'000'000);

@@ -1,5 +1,5 @@
 // Tangled from lit/mechanics.nw by notangle; do not edit: edit lit/mechanics.nw and run make tangle.
-#line 2348 "lit/mechanics.nw"
+#line 2368 "lit/mechanics.nw"
 // The analogue of the paper's Table 3: a length through transmission elements, intervals vs Taylor models.
 #include <algorithm>
 #include <cmath>
@@ -15,7 +15,7 @@ using namespace verimob;
 
 namespace {
 // <<Compute the tip distance through the map chain>>
-#line 2379 "lit/mechanics.nw"
+#line 2399 "lit/mechanics.nw"
 template <class T> T tip_distance(const T& L1, const T& L2, const T& p1, const T& p2) {
     const TMoMechanicalSystem<T> S = double_pendulum_chain(T(1.0), T(1.0), L1, L2, T(9.81));
     VectorX<T> qv(2), zero(2);
@@ -26,7 +26,7 @@ template <class T> T tip_distance(const T& L1, const T& L2, const T& p1, const T
     return sqrt(r(0) * r(0) + r(1) * r(1) + r(2) * r(2));
 }
 // <<Compare the widths of the three range bounders>>
-#line 2508 "lit/mechanics.nw"
+#line 2528 "lit/mechanics.nw"
 void bounder_row(const char* model, const TaylorModel& tm, double sampled, std::ofstream& out) {
     const double w[3] = {width(bound_naive(tm)), width(bound_ldb(tm)), width(bound_qfb(tm))};
     char line[512];
@@ -35,7 +35,7 @@ void bounder_row(const char* model, const TaylorModel& tm, double sampled, std::
     out << line;
 }
 // <<Enclose the tip distance in every arithmetic for one uncertainty>>
-#line 2397 "lit/mechanics.nw"
+#line 2417 "lit/mechanics.nw"
 void row(const char* u_text, std::ofstream& tex, std::ofstream& bounders, verimob::book::BookValues& values) {
     const Interval u(u_text), band = Interval(1.0) + Interval(-u.upper(), u.upper());
     const Interval pi = pi_interval();
@@ -65,7 +65,7 @@ void row(const char* u_text, std::ofstream& tex, std::ofstream& bounders, verimo
     bounder_row(line, tm, hi - lo, bounders);
     
 // <<Write the widths of the tip distance for the book>>
-#line 2435 "lit/mechanics.nw"
+#line 2455 "lit/mechanics.nw"
 const std::string pct = std::to_string(static_cast<int>(std::lround(100.0 * mid(u))));
 values.number(pct + "-sampled", hi - lo, "%.0f");
 values.number(pct + "-interval", width(iv), "%.0f");
@@ -76,10 +76,10 @@ if (excess < 0.01) std::snprintf(phrase, sizeof phrase, "agrees with the sampled
 else std::snprintf(phrase, sizeof phrase, "exceeds the sampled width by %.2g~%%", excess);
 values.text(pct + "-ldb", phrase);
 values.number(pct + "-naive-excess", 100.0 * (width(naive) / (hi - lo) - 1.0), "%.2g");
-#line 2425 "lit/mechanics.nw"
+#line 2445 "lit/mechanics.nw"
 }
 // <<Bound random polynomials with each range bounder>>
-#line 2518 "lit/mechanics.nw"
+#line 2538 "lit/mechanics.nw"
 TaylorModel random_polynomial(std::mt19937_64& rng, int order, int vars, bool convex, double radius) {
     const TaylorSpace& s = TaylorSpace::get(order, vars);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -93,7 +93,7 @@ TaylorModel random_polynomial(std::mt19937_64& rng, int order, int vars, bool co
     return TaylorModel::polynomial(order, vars, c);
 }
 // <<Sample the width of a polynomial on a grid>>
-#line 2549 "lit/mechanics.nw"
+#line 2569 "lit/mechanics.nw"
 double sampled_width(const TaylorModel& t) {
     const TaylorSpace& s = t.space();
     const int m = s.vars(), k = 40;
@@ -112,7 +112,7 @@ double sampled_width(const TaylorModel& t) {
     }
     return hi - lo;
 }
-#line 2531 "lit/mechanics.nw"
+#line 2551 "lit/mechanics.nw"
 void random_rows(std::ofstream& out) {
     bounder_row("$x_1^2+x_2^2-0.1x_1$ & 2 & 2", TaylorModel::polynomial(2, 2, {0.0, -0.1, 0.0, 1.0, 0.0, 1.0}),
                 2.1 + 0.0025, out);
@@ -128,7 +128,7 @@ void random_rows(std::ofstream& out) {
                 bounder_row(name, t, sampled_width(t), out);
             }
 }
-#line 2366 "lit/mechanics.nw"
+#line 2386 "lit/mechanics.nw"
 }  // namespace
 
 int main() {

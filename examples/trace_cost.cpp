@@ -1,5 +1,5 @@
 // Tangled from lit/trace.nw by notangle; do not edit: edit lit/trace.nw and run make tangle.
-#line 1108 "lit/trace.nw"
+#line 1884 "lit/trace.nw"
 // The double pendulum as hand formula, element model and trace, and chains of n links: costs (lit/trace.nw).
 #include <algorithm>
 #include <chrono>
@@ -21,7 +21,7 @@ using namespace verimob;
 namespace {
 volatile double sink = 0.0;
 // <<Time a callable, best of five>>
-#line 1160 "lit/trace.nw"
+#line 1938 "lit/trace.nw"
 template <class Fn> double nanoseconds_per_call(Fn fn, int repeats) {
     fn();                                                // warm-up (builds cached models)
     double best = HUGE_VAL;
@@ -34,7 +34,7 @@ template <class Fn> double nanoseconds_per_call(Fn fn, int repeats) {
     return best;
 }
 // <<Run Lohner's method on one form of the pendulum>>
-#line 1204 "lit/trace.nw"
+#line 1982 "lit/trace.nw"
 struct LohnerRow { double breakdown, cpu; std::size_t steps; };
 template <class Fn> LohnerRow lohner_row(const Fn& f) {
     const LohnerIntegrator<Fn> solver(f, LohnerOptions{});
@@ -45,7 +45,7 @@ template <class Fn> LohnerRow lohner_row(const Fn& f) {
     return {full.t_reached, cpu, full.steps.size()};
 }
 // <<Build a planar chain of n links>>
-#line 1309 "lit/trace.nw"
+#line 2124 "lit/trace.nw"
 struct ChainParams { int links = 2; };
 template <class t> TMoMechanicalSystem<t> planar_chain(int n) {
     std::vector<TMoFrame<t>> K(static_cast<std::size_t>(2 * n + 1));
@@ -67,7 +67,7 @@ template <class t> struct PlanarChain {
     const TMoMechanicalSystem<t> system;
 };
 // <<Build a spatial chain of n links>>
-#line 1335 "lit/trace.nw"
+#line 2150 "lit/trace.nw"
 template <class t> TMoMechanicalSystem<t> spatial_chain(int n) {
     std::vector<TMoFrame<t>> K(static_cast<std::size_t>(2 * n + 1));
     std::vector<TMoAngularVariable<t>> psi(static_cast<std::size_t>(n));
@@ -89,7 +89,7 @@ template <class t> struct SpatialChain {
     const TMoMechanicalSystem<t> system;
 };
 // <<Describe one chain of n links as measured>>
-#line 1380 "lit/trace.nw"
+#line 2195 "lit/trace.nw"
 constexpr double not_measured = NAN;          // a column that this run did not measure
 struct ChainRow {
     int n = 0, nodes = 0;
@@ -105,7 +105,7 @@ Eigen::VectorXd chain_state(int n) {
     return x;
 }
 // <<Time a costly callable, best of three>>
-#line 1401 "lit/trace.nw"
+#line 2216 "lit/trace.nw"
 template <class Fn> double nanoseconds_per_costly_call(Fn fn) {
     const auto first_start = std::chrono::steady_clock::now();
     fn();
@@ -121,7 +121,7 @@ template <class Fn> double nanoseconds_per_costly_call(Fn fn) {
     return best;
 }
 // <<Time one verified step, best of three>>
-#line 1422 "lit/trace.nw"
+#line 2237 "lit/trace.nw"
 template <class Run> std::pair<double, double> nanoseconds_per_step(const Run& run, const std::string& what) {
     double best = HUGE_VAL, steps = 0;
     for (int round = 0; round < 3; ++round) {
@@ -138,11 +138,11 @@ template <class Run> std::pair<double, double> nanoseconds_per_step(const Run& r
     return {best, steps};
 }
 // <<Time a chain of n links in every arithmetic>>
-#line 1440 "lit/trace.nw"
+#line 2255 "lit/trace.nw"
 template <template <class> class Chain>
 ChainRow time_chain(const char* kind, int n, bool verified) {
     const ChainParams p{n};
-    const ModelFamily<Chain, ChainParams> elements(p);
+    const ModelFamily<Chain, ChainParams> elements(p, Evaluation::untraced);
     const Eigen::VectorXd x = chain_state(n);
     const Trace trace = trace_model<Chain>(p, x);
     const IVector xi = x.cast<Interval>();
@@ -151,7 +151,7 @@ ChainRow time_chain(const char* kind, int n, bool verified) {
     r.nodes = trace.size();
     
 // <<Time f and the solve alone in double and Interval>>
-#line 1460 "lit/trace.nw"
+#line 2275 "lit/trace.nw"
 const int reps = std::max(20, 20000 / (n * n));
 r.el_d = nanoseconds_per_call([&] { sink = elements(x, 0.0)(n); }, reps);
 r.tr_d = nanoseconds_per_call([&] { sink = trace(x, 0.0)(n); }, reps);
@@ -163,19 +163,19 @@ const Eigen::VectorXd b = Eigen::VectorXd::Ones(n);
 const IVector bi = b.cast<Interval>();
 r.solve_d = nanoseconds_per_call([&] { sink = solve_symmetric(M, b, "trace_cost")(0); }, reps);
 r.solve_i = nanoseconds_per_call([&] { sink = solve_symmetric(Mi, bi, "trace_cost")(0).lower(); }, reps / 10 + 1);
-#line 1451 "lit/trace.nw"
+#line 2266 "lit/trace.nw"
     if (verified) {
         
 // <<Time the Taylor coefficients to order 20 with their Jacobians>>
-#line 1474 "lit/trace.nw"
+#line 2289 "lit/trace.nw"
 r.el_tf = nanoseconds_per_costly_call(
     [&] { sink = taylor_coefficient_jacobians(elements, xi, Interval(0.0), 20).coeff[20](n).lower(); });
 r.tr_tf = nanoseconds_per_costly_call(
     [&] { sink = taylor_coefficient_jacobians(trace, xi, Interval(0.0), 20).coeff[20](n).lower(); });
-#line 1453 "lit/trace.nw"
+#line 2268 "lit/trace.nw"
         
 // <<Time one Lohner step and one Taylor-model step on the trace>>
-#line 1481 "lit/trace.nw"
+#line 2296 "lit/trace.nw"
 const double h = 1e-6;
 IVector box(2 * n), one_angle = xi;                // every component uncertain; only the first angle
 for (int i = 0; i < 2 * n; ++i) box(i) = Interval(x(i) - 1e-8, x(i) + 1e-8);
@@ -192,12 +192,12 @@ r.lohner = nanoseconds_per_step([&] { return lohner.integrate(box, 0.0, h); }, "
 if (tm_at(n))
     std::tie(r.tm, r.tm_steps) =
         nanoseconds_per_step([&] { return taylor.integrate(one_angle, 0.0, h); }, "Taylor models, " + where);
-#line 1454 "lit/trace.nw"
+#line 2269 "lit/trace.nw"
     }
     return r;
 }
 // <<Fit the exponent of a cost in n>>
-#line 1504 "lit/trace.nw"
+#line 2319 "lit/trace.nw"
 double fitted_exponent(const std::vector<ChainRow>& rows, double ChainRow::*cost) {
     double sx = 0, sy = 0, sxx = 0, sxy = 0;
     int m = 0;
@@ -210,7 +210,7 @@ double fitted_exponent(const std::vector<ChainRow>& rows, double ChainRow::*cost
     return (m * sxy - sx * sy) / (m * sxx - sx * sx);
 }
 // <<Name the columns of the chain tables>>
-#line 1522 "lit/trace.nw"
+#line 2337 "lit/trace.nw"
 struct ChainColumn { const char* key; double ChainRow::*cost; double ns_per_unit; };
 constexpr ChainColumn eval_columns[] = {
     {"elements-double", &ChainRow::el_d, 1e3}, {"trace-double", &ChainRow::tr_d, 1e3},
@@ -226,7 +226,7 @@ std::string table_cell(double v, const char* format = "%.3g") {
     return buf;
 }
 // <<Write one block of a chain table>>
-#line 1542 "lit/trace.nw"
+#line 2357 "lit/trace.nw"
 template <std::size_t N>
 void write_chain_block(std::ostream& tex, const char* title, const std::vector<ChainRow>& rows,
                        const ChainColumn (&columns)[N], bool with_nodes) {
@@ -245,7 +245,7 @@ void write_chain_block(std::ostream& tex, const char* title, const std::vector<C
     tex << " \\\\\n";
 }
 // <<Write the values of one chain for the book>>
-#line 1567 "lit/trace.nw"
+#line 2382 "lit/trace.nw"
 template <std::size_t N>
 void write_chain_column_values(book::BookValues& v, const std::string& kind, const std::vector<ChainRow>& rows,
                                const ChainColumn (&columns)[N]) {
@@ -268,12 +268,12 @@ void write_chain_values(book::BookValues& v, const std::string& kind, const std:
     v.number("chain-" + kind + "-solve-share-double", last.solve_d / last.tr_d, "%.2g");
     v.number("chain-" + kind + "-solve-share-interval", last.solve_i / last.tr_i, "%.2g");
 }
-#line 1140 "lit/trace.nw"
+#line 1916 "lit/trace.nw"
 }  // namespace
 
 int main(int argc, char** argv) {
     const bool full = argc > 1 && std::string(argv[1]) == "--full";
-    const ModelFamily<DoublePendulum, DoublePendulumParams> elements;
+    const ModelFamily<DoublePendulum, DoublePendulumParams> elements({}, Evaluation::untraced);
     const DoublePendulumFormula formula;
     const Eigen::VectorXd x = paper_nominal_state();
     const auto record_start = std::chrono::steady_clock::now();
@@ -281,9 +281,10 @@ int main(int argc, char** argv) {
     const double record_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - record_start).count();
     const Trace raw = trace_model<DoublePendulum>(DoublePendulumParams{}, x, 0.0, TraceOptions{false});
+    const Trace plain = trace_model<DoublePendulum>(DoublePendulumParams{}, x, 0.0, TraceOptions{true, false});
     
 // <<Time one evaluation of the three forms in each arithmetic>>
-#line 1174 "lit/trace.nw"
+#line 1952 "lit/trace.nw"
 const IVector xi = x.cast<Interval>();
 struct Costs { double d, i, tf; };
 const auto costs = [&](const auto& f) {
@@ -306,19 +307,22 @@ std::printf("tape: %ld operations executed while recording, %d nodes recorded, %
             "(%d unsimplified), %d guards, %d constants, %d sin-cos pairs; recorded in %.2f ms\n",
             trace.statistics().operations, trace.statistics().recorded, trace.size(), raw.size(),
             trace.statistics().guards, trace.statistics().constants, trace.statistics().sin_cos_pairs, record_ms);
-#line 1153 "lit/trace.nw"
+#line 1930 "lit/trace.nw"
     
 // <<Run Lohner's method on the three forms>>
-#line 1216 "lit/trace.nw"
+#line 1994 "lit/trace.nw"
 const LohnerRow l_formula = lohner_row(formula), l_elements = lohner_row(elements), l_trace = lohner_row(trace);
+const LohnerRow l_plain = lohner_row(plain);                 // the trace without its enclosure program
 std::printf("Lohner, paper's box               formula    elements       trace\n");
 std::printf("  break-down (s)               %10.3f  %10.3f  %10.3f\n", l_formula.breakdown, l_elements.breakdown,
             l_trace.breakdown);
 std::printf("  CPU over [0, 0.4] (s)        %10.3g  %10.3g  %10.3g\n", l_formula.cpu, l_elements.cpu, l_trace.cpu);
-#line 1154 "lit/trace.nw"
+std::printf("  the trace without the identity and Cramer's rule: break-down %.3f s, CPU %.3g s\n",
+            l_plain.breakdown, l_plain.cpu);
+#line 1931 "lit/trace.nw"
     
 // <<Write the costs of the three forms for the book>>
-#line 1224 "lit/trace.nw"
+#line 2005 "lit/trace.nw"
 book::BookValues v("trace_cost");
 const auto put = [&](const std::string& key, const Costs& c) {
     v.number(key + "-double-us", c.d * 1e-3, "%.2g");
@@ -337,6 +341,10 @@ v.number("raw-nodes", raw.size(), "%.0f");
 v.number("guards", trace.statistics().guards, "%.0f");
 v.number("pairs", trace.statistics().sin_cos_pairs, "%.0f");
 v.number("record-ms", record_ms, "%.2g");
+v.number("identities", trace.statistics().identities, "%.0f");
+v.number("enclosure-nodes", trace.statistics().enclosure_nodes, "%.0f");
+v.number("plain-breakdown", l_plain.breakdown, "%.3f");
+v.number("plain-cpu-ms", 1000.0 * l_plain.cpu, "%.2g");
 const std::pair<const char*, LohnerRow> lrows[] = {{"formula", l_formula}, {"elements", l_elements},
                                                    {"trace", l_trace}};
 std::ofstream tex("table.tex");
@@ -360,10 +368,36 @@ tex << line;
 std::snprintf(line, sizeof line, "Lohner CPU over $[0, 0.4]$ (ms) & %.2g & %.2g & %.2g & $\\le 20$ \\\\\n",
               1000.0 * l_formula.cpu, 1000.0 * l_elements.cpu, 1000.0 * l_trace.cpu);
 tex << line;
-#line 1155 "lit/trace.nw"
+#line 1932 "lit/trace.nw"
+    
+// <<Measure the widths of q'' over a box in each form>>
+#line 2058 "lit/trace.nw"
+IVector box(4);
+for (int i = 0; i < 4; ++i) box(i) = Interval(x(i) - 1e-3, x(i) + 1e-3);
+const IVector w_el = elements(box, Interval(0.0)), w_pl = plain(box, Interval(0.0));
+const IVector w_tr = trace(box, Interval(0.0)), w_fo = formula(box, Interval(0.0));
+double lo[2] = {HUGE_VAL, HUGE_VAL}, hi[2] = {-HUGE_VAL, -HUGE_VAL};
+for (int a = 0; a < 81; ++a) {
+    Eigen::VectorXd p(4);
+    for (int i = 0, c = a; i < 4; ++i, c /= 3) p(i) = x(i) + 1e-3 * (c % 3 - 1);
+    const Eigen::VectorXd fp = formula(p, 0.0);
+    for (int k = 0; k < 2; ++k) { lo[k] = std::min(lo[k], fp(2 + k)); hi[k] = std::max(hi[k], fp(2 + k)); }
+}
+std::printf("widths of q'' over x0 +- 1e-3 against the sampled range: elements, trace without identity, trace, formula\n");
+for (int k = 0; k < 2; ++k) {
+    const double ws = hi[k] - lo[k];
+    const std::string c = std::to_string(k + 1);
+    std::printf("  psi%ddd  %.3f  %.3f  %.3f  %.3f\n", k + 1, width(w_el(2 + k)) / ws, width(w_pl(2 + k)) / ws,
+                width(w_tr(2 + k)) / ws, width(w_fo(2 + k)) / ws);
+    v.number("box-elements-over-" + c, width(w_el(2 + k)) / ws, "%.2f");
+    v.number("box-plain-over-" + c, width(w_pl(2 + k)) / ws, "%.2f");
+    v.number("box-trace-over-" + c, width(w_tr(2 + k)) / ws, "%.2f");
+    v.number("box-formula-over-" + c, width(w_fo(2 + k)) / ws, "%.2f");
+}
+#line 1933 "lit/trace.nw"
     
 // <<Time the planar and spatial chains of n links>>
-#line 1592 "lit/trace.nw"
+#line 2407 "lit/trace.nw"
 std::vector<int> sizes = {2, 4, 8, 16};
 if (full) { sizes.clear(); for (int n = 2; n <= 16; ++n) sizes.push_back(n); }
 const auto verified_at = [&](int n) { return full || n <= 8; };
@@ -379,7 +413,7 @@ const auto print_row = [](const char* kind, const ChainRow& r) {
 for (int n : sizes) { planar.push_back(time_chain<PlanarChain>("planar", n, verified_at(n))); print_row("planar", planar.back()); }
 for (int n : sizes) { spatial.push_back(time_chain<SpatialChain>("spatial", n, verified_at(n))); print_row("spatial", spatial.back()); }
 // <<Write the costs of the chains and their exponents for the book>>
-#line 1610 "lit/trace.nw"
+#line 2425 "lit/trace.nw"
 std::printf("fitted exponent k of the cost in n (n >= 4):\n");
 write_chain_values(v, "planar", planar);
 write_chain_values(v, "spatial", spatial);
@@ -389,5 +423,5 @@ write_chain_block(chain_tex, "planar chain (joints about $x$)", planar, eval_col
 write_chain_block(chain_tex, "spatial chain (joints about $x$, $y$, $z$ in turn)", spatial, eval_columns, true);
 write_chain_block(verified_tex, "planar chain", planar, verified_columns, false);
 write_chain_block(verified_tex, "spatial chain", spatial, verified_columns, false);
-#line 1156 "lit/trace.nw"
+#line 1934 "lit/trace.nw"
 }

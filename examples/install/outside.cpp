@@ -1,5 +1,5 @@
 // Tangled from lit/guide.nw by notangle; do not edit: edit lit/guide.nw and run make tangle.
-#line 911 "lit/guide.nw"
+#line 916 "lit/guide.nw"
 // examples/install/outside.cpp — a program of one's own against an installed Verimob (lit/guide.nw).
 #include <algorithm>
 #include <cstdio>
@@ -9,7 +9,7 @@ using namespace verimob;
 
 namespace {
 // <<Write the damped oscillator as a generic callable>>
-#line 823 "lit/guide.nw"
+#line 828 "lit/guide.nw"
 const auto damped_oscillator = [](const auto& x, const auto& /*t*/) {
     auto dx = x;                          // a vector of whatever arithmetic the solver asks for
     dx(0) = x(1);
@@ -17,7 +17,7 @@ const auto damped_oscillator = [](const auto& x, const auto& /*t*/) {
     return dx;
 };
 // <<Enclose the damped oscillator's closed-form solution>>
-#line 845 "lit/guide.nw"
+#line 850 "lit/guide.nw"
 IVector oscillator_closed_form(double x0, double v0, double t) {
     const Interval a(x0), b(v0), tt(t), delta = Interval(1.0) / 4.0, omega = sqrt(Interval(15.0)) / 4.0;
     const Interval e = exp(-delta * tt), c = cos(omega * tt), s = sin(omega * tt);
@@ -25,13 +25,13 @@ IVector oscillator_closed_form(double x0, double v0, double t) {
     x << e * (a * c + (b + delta * a) / omega * s), e * (b * c - (a + delta * b) / omega * s);
     return x;
 }
-#line 921 "lit/guide.nw"
+#line 926 "lit/guide.nw"
 }  // namespace
 
 int main() {
     
 // <<Integrate the damped oscillator over ten seconds from a box>>
-#line 859 "lit/guide.nw"
+#line 864 "lit/guide.nw"
 IVector box(2);
 box << Interval("[0.9, 1.1]"), Interval("[-0.1, 0.1]");
 const LohnerIntegrator solver(damped_oscillator);
@@ -41,10 +41,10 @@ if (!r.completed()) {
                  r.message.c_str());
     return EXIT_FAILURE;
 }
-#line 925 "lit/guide.nw"
+#line 930 "lit/guide.nw"
     
 // <<Check every step-end enclosure against the closed form>>
-#line 882 "lit/guide.nw"
+#line 887 "lit/guide.nw"
 const double corners[4][2] = {{box(0).lower(), box(1).lower()}, {box(0).lower(), box(1).upper()},
                               {box(0).upper(), box(1).lower()}, {box(0).upper(), box(1).upper()}};
 double excess = 0.0;
@@ -71,6 +71,6 @@ if (!(excess <= 1e-8)) {
     std::fprintf(stderr, "outside: FAILED: an enclosure is wider than the range by %.3g\n", excess);
     return EXIT_FAILURE;
 }
-#line 926 "lit/guide.nw"
+#line 931 "lit/guide.nw"
     return EXIT_SUCCESS;
 }

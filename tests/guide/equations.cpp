@@ -1,5 +1,5 @@
 // Tangled from lit/guide.nw by notangle; do not edit: edit lit/guide.nw and run make tangle.
-#line 276 "lit/guide.nw"
+#line 281 "lit/guide.nw"
 #include <catch2/catch.hpp>
 #include <random>
 #include "../../examples/guide_cart_pendulum.hpp"
@@ -8,7 +8,7 @@ using namespace verimob::guide;
 
 namespace {
 // <<Write the cart--pendulum in closed form>>
-#line 188 "lit/guide.nw"
+#line 193 "lit/guide.nw"
 template <class S> struct ClosedForm {
     S M11, M12, M22, Q1, Q2;
 };
@@ -18,13 +18,13 @@ template <class S> ClosedForm<S> closed_form(const S& s, const S& th, const S& s
     const S c = cos(th), sn = sin(th);
     return {mc + mp, mp * L * c, mp * L * L, mp * L * sn * thd * thd - k * s - d * sd, -(mp * g * L * sn)};
 }
-#line 284 "lit/guide.nw"
+#line 289 "lit/guide.nw"
 }  // namespace
 
 TEST_CASE("the cart-pendulum chain agrees with Lagrange's equations", "[guide]") {
     
 // <<Compare the chain with the closed form at random states>>
-#line 204 "lit/guide.nw"
+#line 209 "lit/guide.nw"
 const CartPendulumModel model;
 const auto& S = model.model<double>().system;
 std::mt19937_64 rng(2026);
@@ -44,12 +44,12 @@ for (int trial = 0; trial < 50; ++trial) {
     CHECK(Q(0) == Approx(r.Q1).epsilon(1e-12).margin(1e-12));
     CHECK(Q(1) == Approx(r.Q2).epsilon(1e-12).margin(1e-12));
 }
-#line 288 "lit/guide.nw"
+#line 293 "lit/guide.nw"
 }
 TEST_CASE("the cart-pendulum loses energy only through its damper", "[guide]") {
     
 // <<Check the power balance of the right-hand side>>
-#line 233 "lit/guide.nw"
+#line 238 "lit/guide.nw"
 const CartPendulumModel model;
 std::mt19937_64 rng(1788);
 std::uniform_real_distribution<double> pos(-0.8, 0.8), angle(-3.0, 3.0), rate(-4.0, 4.0);
@@ -65,12 +65,12 @@ for (int trial = 0; trial < 50; ++trial) {
     INFO("x = " << x.transpose());
     CHECK(grad.dot(f) == Approx(-d * sd * sd).epsilon(1e-11).margin(1e-11));
 }
-#line 291 "lit/guide.nw"
+#line 296 "lit/guide.nw"
 }
 TEST_CASE("the cart-pendulum in intervals encloses the closed form", "[guide]") {
     
 // <<Check that the interval chain encloses the closed form>>
-#line 256 "lit/guide.nw"
+#line 261 "lit/guide.nw"
 const CartPendulumModel model;
 IVector box = wide_box();
 box(0) = Interval("[0.05, 0.15]");
@@ -88,5 +88,5 @@ for (int corner = 0; corner < 5; ++corner) {
     CHECK(contains(fi(2), sdd));
     CHECK(contains(fi(3), thdd));
 }
-#line 294 "lit/guide.nw"
+#line 299 "lit/guide.nw"
 }

@@ -1,5 +1,5 @@
 // Tangled from lit/interval.nw by notangle; do not edit: edit lit/interval.nw and run make tangle.
-#line 2697 "lit/interval.nw"
+#line 3087 "lit/interval.nw"
 #include <climits>
 #include <cstdlib>
 #include <fstream>
@@ -10,19 +10,19 @@
 
 namespace {
 // <<Evaluate with the caller's flush-to-zero and denormals-are-zero bits set>>
-#line 2717 "lit/interval.nw"
+#line 3107 "lit/interval.nw"
 template <class Fn> auto flushing(Fn fn) {
     verimob::test::Flushing flush;
     auto result = flush.run(fn);
     CHECK(flush.lost() == 0);                              // the library left the bits set
     return result;
 }
-#line 2707 "lit/interval.nw"
+#line 3097 "lit/interval.nw"
 bool encloses(const Interval& x, const Big& v) { return verimob::test::inside(v, x.lower(), x.upper()); }
 }  // namespace
 
 // <<Attack the interval layer with a flushing caller>>
-#line 2777 "lit/interval.nw"
+#line 3167 "lit/interval.nw"
 TEST_CASE("a caller with flush-to-zero and denormals-are-zero loses no enclosure", "[interval][attacks]") {
     const double tiny = 1e-320, tinier = 1e-321;
     const Interval s = flushing([&] { return sin(Interval(tiny)); });
@@ -54,7 +54,7 @@ TEST_CASE("a caller with flush-to-zero and denormals-are-zero loses no enclosure
     CHECK(encloses(q, Big(num.upper()) / Big(den.upper())));
 }
 // <<Attack the integer power>>
-#line 2815 "lit/interval.nw"
+#line 3205 "lit/interval.nw"
 TEST_CASE("integer powers: x^0 = 1 everywhere, x^INT_MIN is enclosed", "[interval][attacks]") {
     CHECK(pow(Interval(0.0), 0) == Interval(1.0));
     CHECK(pow(Interval(-2.0, 3.0), 0) == Interval(1.0));
@@ -91,7 +91,7 @@ TEST_CASE("the order of bracketed decimals is decided before rounding", "[interv
     CHECK_NOTHROW(Interval("[-0, 0]"));
 }
 // <<Attack the measures and the trigonometric functions with huge intervals>>
-#line 2861 "lit/interval.nw"
+#line 3251 "lit/interval.nw"
 TEST_CASE("huge intervals: widths round up to infinity, sin and cos give [-1, 1]", "[interval][attacks]") {
     const double top = std::numeric_limits<double>::max();
     const Interval huge(-1e308, 1e308), widest(-top, top);
@@ -123,7 +123,7 @@ TEST_CASE("trigonometric functions of large point arguments are tight", "[interv
     }
 }
 // <<Attack the build flags>>
-#line 2899 "lit/interval.nw"
+#line 3289 "lit/interval.nw"
 namespace {
 std::string compile_with(const std::string& flags) {
     const std::string dir = "build/attacks";
@@ -150,4 +150,78 @@ TEST_CASE("the library refuses to compile without its rounding flags", "[interva
         CHECK_THAT(out, Catch::Matchers::StartsWith("refused"));
         CHECK_THAT(out, Contains("Verimob"));
     }
+}
+// <<Attack the build flags>>
+#line 3333 "lit/interval.nw"
+namespace {
+const char* const kFlaglessProbe = R"(#include <cfenv>
+#include <cstdio>
+#include <random>
+#include "verimob/interval.hpp"
+using namespace verimob;
+long mismatches(const double* lib, const double* ref, int n) {
+    long bad = 0;
+    for (int k = 0; k < n; ++k) bad += std::bit_cast<long>(lib[k]) != std::bit_cast<long>(ref[k]);
+    return bad;
+}
+int main() {
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> u(-4.0, 4.0);
+    long bad = 0;
+    for (int i = 0; i < 20000; ++i) {
+        double v[6];
+        for (double& x : v) x = u(rng);
+        for (int k = 0; k < 6; k += 2) if (v[k + 1] < v[k]) std::swap(v[k], v[k + 1]);
+        const double square = v[1] * v[1];
+        double lib[12], ref[12];
+        {
+            detail::MxcsrRounding r;
+            lib[0] = r.add_down(v[0], v[2]); lib[1] = r.add_up(v[0], v[2]);
+            lib[2] = r.sub_down(v[0], v[2]); lib[3] = r.sub_up(v[0], v[2]);
+            lib[4] = r.mul_down(v[0], v[2]); lib[5] = r.mul_up(v[0], v[2]);
+            lib[6] = r.div_down(v[0], v[2]); lib[7] = r.div_up(v[0], v[2]);
+            lib[8] = r.sqrt_down(square); lib[9] = r.sqrt_up(square);
+        }
+        Interval acc(v[4], v[5]);
+        { const UpwardScope scope; scope.fma(acc, Interval(v[0], v[1]), Interval(v[2], v[3])); }
+        lib[10] = acc.lower(); lib[11] = acc.upper();
+        volatile double a = v[0], b = v[1], c = v[2], d = v[3], a0 = v[4], b0 = v[5], s = square, t;
+        for (int dir : {0, 1}) {
+            std::fesetround(dir == 0 ? FE_DOWNWARD : FE_UPWARD);
+            t = a + c; ref[0 + dir] = t; t = a - c; ref[2 + dir] = t; t = a * c; ref[4 + dir] = t;
+            t = a / c; ref[6 + dir] = t; t = std::sqrt(s); ref[8 + dir] = t;
+            if (dir == 0) t = a0 + std::min(std::min(a * c, a * d), std::min(b * c, b * d));
+            else t = b0 + std::max(std::max(a * c, a * d), std::max(b * c, b * d));
+            ref[10 + dir] = t;
+        }
+        std::fesetround(FE_TONEAREST);
+        bad += mismatches(lib, ref, 12);
+    }
+    const Interval third = Interval(1.0) / Interval(3.0), two_thirds = Interval(2.0) / Interval(3.0);
+    const Interval sum = Interval(0.1) + Interval(0.2), prod = Interval(0.1) * Interval(3.0);
+    bad += !(third.lower() < third.upper()) + !(two_thirds.lower() < two_thirds.upper());
+    bad += !(sum.lower() < sum.upper()) + !(prod.lower() < prod.upper());
+    std::printf("%ld mismatches\n", bad);
+    return bad != 0;
+}
+)";
+}  // namespace
+
+TEST_CASE("the rounding object is exact in a build without -frounding-math", "[interval][attacks][build]") {
+#if defined(__x86_64__) && defined(__SSE2_MATH__)
+    const std::string dir = "build/attacks";
+    (void)std::system(("mkdir -p " + dir).c_str());
+    std::ofstream(dir + "/flagless.cpp") << kFlaglessProbe;
+    const char* cxx = std::getenv("CXX");
+    const std::string cmd = std::string(cxx && *cxx ? cxx : "g++") +
+                            " -std=c++20 -O2 -D__ROUNDING_MATH__ -Itangled/include -isystem /usr/include/eigen3 " +
+                            dir + "/flagless.cpp -o " + dir + "/flagless -lmpfr -lgmp > " + dir +
+                            "/flagless.log 2>&1 && " + dir + "/flagless >> " + dir + "/flagless.log 2>&1";
+    const int status = std::system(cmd.c_str());
+    std::ifstream in(dir + "/flagless.log");
+    const std::string log((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    INFO(log);
+    CHECK(status == 0);
+    CHECK_THAT(log, Contains("0 mismatches"));
+#endif
 }

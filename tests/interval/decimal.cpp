@@ -1,5 +1,5 @@
 // Tangled from lit/interval.nw by notangle; do not edit: edit lit/interval.nw and run make tangle.
-#line 2533 "lit/interval.nw"
+#line 2923 "lit/interval.nw"
 #include <random>
 #include <sstream>
 #include "verimob/interval.hpp"

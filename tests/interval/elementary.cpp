@@ -1,5 +1,5 @@
 // Tangled from lit/interval.nw by notangle; do not edit: edit lit/interval.nw and run make tangle.
-#line 2031 "lit/interval.nw"
+#line 2421 "lit/interval.nw"
 #include <functional>
 #include <random>
 #include "verimob/interval.hpp"
@@ -7,7 +7,7 @@
 
 namespace {
 // <<Draw random intervals over a domain>>
-#line 2047 "lit/interval.nw"
+#line 2437 "lit/interval.nw"
 struct Domain { double lo, hi; bool log_scale = false; };
 
 Interval random_interval(std::mt19937_64& rng, Domain d) {
@@ -36,7 +36,7 @@ std::vector<double> sample_points(std::mt19937_64& rng, const Interval& x) {
     return pts;
 }
 // <<Check containment of a unary function at sample points>>
-#line 2077 "lit/interval.nw"
+#line 2467 "lit/interval.nw"
 using IntervalFn = std::function<Interval(const Interval&)>;
 using BigFn = std::function<Big(const Big&)>;
 
@@ -59,11 +59,11 @@ int check_unary(const char* name, IntervalFn f, BigFn ref, Domain d, std::uint64
     }
     return checked;
 }
-#line 2039 "lit/interval.nw"
+#line 2429 "lit/interval.nw"
 }  // namespace
 
 // <<Test containment of every unary function>>
-#line 2106 "lit/interval.nw"
+#line 2496 "lit/interval.nw"
 TEST_CASE("elementary functions enclose their 200-bit values", "[interval][elementary]") {
     struct Case { const char* name; IntervalFn f; BigFn ref; Domain d; };
     const std::vector<Case> cases = {
@@ -109,7 +109,7 @@ TEST_CASE("tan encloses its values away from the poles and refuses a pole", "[in
     CHECK_NOTHROW(tan(Interval(1.0, below)));
 }
 // <<Test containment of the binary operations>>
-#line 2157 "lit/interval.nw"
+#line 2547 "lit/interval.nw"
 TEST_CASE("the four operations and pow enclose their 200-bit values", "[interval][arithmetic]") {
     using BinI = std::function<Interval(const Interval&, const Interval&)>;
     using BinB = std::function<Big(const Big&, const Big&)>;
@@ -142,7 +142,7 @@ TEST_CASE("the four operations and pow enclose their 200-bit values", "[interval
     }
 }
 // <<Test tightness of the monotone functions>>
-#line 2197 "lit/interval.nw"
+#line 2587 "lit/interval.nw"
 TEST_CASE("monotone functions are tight to one ulp", "[interval][elementary]") {
     std::mt19937_64 rng(7);
     for (int i = 0; i < 2000; ++i) {

@@ -1,5 +1,5 @@
 // Tangled from lit/interval.nw by notangle; do not edit: edit lit/interval.nw and run make tangle.
-#line 2596 "lit/interval.nw"
+#line 2986 "lit/interval.nw"
 #include <catch2/catch.hpp>
 #include <limits>
 #include "verimob/interval.hpp"

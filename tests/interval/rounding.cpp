@@ -1,5 +1,5 @@
 // Tangled from lit/interval.nw by notangle; do not edit: edit lit/interval.nw and run make tangle.
-#line 1907 "lit/interval.nw"
+#line 2005 "lit/interval.nw"
 #include <cfenv>
 #include <random>
 #if defined(__x86_64__) && defined(__SSE2_MATH__)
@@ -42,7 +42,7 @@ TEST_CASE("interval operations restore the caller's rounding mode", "[interval][
     (void)(a / b + a * b - sin(a));
     CHECK(std::fegetround() == FE_TONEAREST);
 }
-#line 1964 "lit/interval.nw"
+#line 2062 "lit/interval.nw"
 TEST_CASE("round-down and round-up of run-time operands are not merged", "[interval][rounding]") {
     volatile double one = 1.0, three = 3.0, ten = 10.0;   // values unknown to the compiler
     const Interval a(one), b(three), c(ten);

@@ -1,5 +1,5 @@
 // Tangled from lit/interval.nw by notangle; do not edit: edit lit/interval.nw and run make tangle.
-#line 2647 "lit/interval.nw"
+#line 3037 "lit/interval.nw"
 #include <random>
 #include "verimob/interval.hpp"
 #include "../support/prelude.hpp"

@@ -1,5 +1,5 @@
 // Tangled from lit/interval.nw by notangle; do not edit: edit lit/interval.nw and run make tangle.
-#line 2243 "lit/interval.nw"
+#line 2633 "lit/interval.nw"
 #include <cfenv>
 #include <random>
 #include <vector>
@@ -8,7 +8,7 @@
 
 namespace {
 // <<Check the fast bounds at a point against 200 bits and against MPFR>>
-#line 2261 "lit/interval.nw"
+#line 2651 "lit/interval.nw"
 using verimob::detail::SineBounds;
 using verimob::detail::sine_bounds_fast;
 
@@ -63,11 +63,11 @@ struct PointTally {
         CHECK((t).loose == 0);                                                    \
         CHECK((t).misplaced == 0);                                                \
     } while (0)
-#line 2251 "lit/interval.nw"
+#line 2641 "lit/interval.nw"
 }  // namespace
 
 // <<Test the fast bounds at random points of several ranges>>
-#line 2322 "lit/interval.nw"
+#line 2712 "lit/interval.nw"
 TEST_CASE("the fast sine and cosine enclose their 200-bit values within the error budget", "[interval][trig]") {
     std::mt19937_64 rng(2024);
     std::uniform_real_distribution<double> unit(-1.0, 1.0), expo(-1070.0, -3.0);
@@ -91,7 +91,7 @@ TEST_CASE("the fast sine and cosine enclose their 200-bit values within the erro
     }
 }
 // <<Test the fast bounds at the hardest arguments below the bound>>
-#line 2356 "lit/interval.nw"
+#line 2746 "lit/interval.nw"
 TEST_CASE("the fast sine and cosine are tight at the hardest arguments below 2^20", "[interval][trig]") {
     const Big quarter_pi = verimob::test::big_pi() / Big(4.0);
     struct Hard { double x, r, rel; };
@@ -145,7 +145,7 @@ TEST_CASE("the fast sine and cosine are tight at the hardest arguments below 2^2
     CHECK_TALLY(t);
 }
 // <<Test that the remainder is what makes a short polynomial true>>
-#line 2417 "lit/interval.nw"
+#line 2807 "lit/interval.nw"
 TEST_CASE("the remainder makes a three-term Taylor polynomial an enclosure", "[interval][trig]") {
     std::mt19937_64 rng(11);
     std::uniform_real_distribution<double> u(-4.0, 4.0);
@@ -164,7 +164,7 @@ TEST_CASE("the remainder makes a three-term Taylor polynomial an enclosure", "[i
     CHECK(widest > 1e-5);
 }
 // <<Test the extrema of intervals found from the reduction>>
-#line 2448 "lit/interval.nw"
+#line 2838 "lit/interval.nw"
 TEST_CASE("sine and cosine of intervals find their extrema from the reduction", "[interval][trig]") {
     const Big half_pi = verimob::test::big_pi() / Big(2.0);
     std::mt19937_64 rng(3);
@@ -191,7 +191,7 @@ TEST_CASE("sine and cosine of intervals find their extrema from the reduction", 
     CHECK(sin(Interval(-std::nextafter(M_PI / 2, HUGE_VAL), 1.0)).lower() == -1.0);   // > pi/2
 }
 // <<Test the switch to MPFR and the caller's rounding mode>>
-#line 2481 "lit/interval.nw"
+#line 2871 "lit/interval.nw"
 TEST_CASE("sine and cosine across the switch to MPFR at 2^20", "[interval][trig]") {
     std::vector<double> xs;
     for (double lo = 0x1p20, hi = 0x1p20; xs.size() < 40; lo = std::nextafter(lo, 0.0), hi = std::nextafter(hi, HUGE_VAL))

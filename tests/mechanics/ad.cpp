@@ -1,5 +1,5 @@
 // Tangled from lit/mechanics.nw by notangle; do not edit: edit lit/mechanics.nw and run make tangle.
-#line 3904 "lit/mechanics.nw"
+#line 3924 "lit/mechanics.nw"
 #include <catch2/catch.hpp>
 #include <random>
 #include "verimob/ad.hpp"
@@ -10,7 +10,7 @@ using namespace verimob;
 namespace {
 using Family = ModelFamily<DoublePendulum, DoublePendulumParams>;
 // <<Evaluate the double pendulum formula for the AD tests>>
-#line 3972 "lit/mechanics.nw"
+#line 3992 "lit/mechanics.nw"
 const DoublePendulumFormula Formula{DoublePendulumParams{}, DeterminantForm::Expanded};
 Eigen::VectorXd rk4(const Family& f, Eigen::VectorXd x, double t_end, int steps) {
     const double h = t_end / steps;
@@ -21,11 +21,11 @@ Eigen::VectorXd rk4(const Family& f, Eigen::VectorXd x, double t_end, int steps)
     }
     return x;
 }
-#line 3914 "lit/mechanics.nw"
+#line 3934 "lit/mechanics.nw"
 }  // namespace
 
 // <<Test param_cast for every arithmetic>>
-#line 3923 "lit/mechanics.nw"
+#line 3943 "lit/mechanics.nw"
 TEST_CASE("param_cast gives each arithmetic its view of a parameter", "[mechanics][ad]") {
     const Interval m("[0.99, 1.01]");
     CHECK(param_cast<double>(m) == mid(m));
@@ -38,7 +38,7 @@ TEST_CASE("param_cast gives each arithmetic its view of a parameter", "[mechanic
     CHECK(param_cast<F<double>>(m).size() == 0);              // a constant: no directions
 }
 // <<Test gradients of f through the elements>>
-#line 3937 "lit/mechanics.nw"
+#line 3957 "lit/mechanics.nw"
 TEST_CASE("F<double> Jacobians of f agree with difference quotients; F<Interval> contains them", "[mechanics][ad]") {
     const Family family;
     auto f = [&](const auto& v) { using U = typename std::decay_t<decltype(v)>::Scalar; return family(v, U(0.0)); };
@@ -62,7 +62,7 @@ TEST_CASE("F<double> Jacobians of f agree with difference quotients; F<Interval>
     }
 }
 // <<Test Taylor coefficients of f through the elements>>
-#line 3985 "lit/mechanics.nw"
+#line 4005 "lit/mechanics.nw"
 TEST_CASE("Taylor coefficients through the elements: T<double>, T<Interval>, T<F<Interval>>", "[mechanics][ad][taylor]") {
     const Family family;
     Eigen::VectorXd x(4); x << 2.356, -1.728, 0.43, 0.67;
@@ -93,7 +93,7 @@ TEST_CASE("Taylor coefficients through the elements: T<double>, T<Interval>, T<F
         for (int j = 0; j < 4; ++j) CHECK(contains(tj.jac[1](i, j), J(i, j)));
 }
 // <<Test the mean-value enclosure>>
-#line 4025 "lit/mechanics.nw"
+#line 4045 "lit/mechanics.nw"
 TEST_CASE("the mean-value enclosure contains the truth and is nearly tight", "[mechanics][ad][interval]") {
     using verimob::test::Big;
     const Family family;

@@ -1,5 +1,5 @@
 // Tangled from lit/mechanics.nw by notangle; do not edit: edit lit/mechanics.nw and run make tangle.
-#line 3778 "lit/mechanics.nw"
+#line 3798 "lit/mechanics.nw"
 #include <catch2/catch.hpp>
 #include <limits>
 #include "verimob/mobile_names.hpp"

@@ -1,5 +1,5 @@
 // Tangled from lit/mechanics.nw by notangle; do not edit: edit lit/mechanics.nw and run make tangle.
-#line 3631 "lit/mechanics.nw"
+#line 3651 "lit/mechanics.nw"
 #include <catch2/catch.hpp>
 #include <cmath>
 #include "verimob/models/double_pendulum.hpp"

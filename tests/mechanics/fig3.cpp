@@ -1,5 +1,5 @@
 // Tangled from lit/mechanics.nw by notangle; do not edit: edit lit/mechanics.nw and run make tangle.
-#line 2914 "lit/mechanics.nw"
+#line 2934 "lit/mechanics.nw"
 #include <catch2/catch.hpp>
 #include "verimob/models/double_pendulum.hpp"
 using namespace verimob;

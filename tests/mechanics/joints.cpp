@@ -1,5 +1,5 @@
 // Tangled from lit/mechanics.nw by notangle; do not edit: edit lit/mechanics.nw and run make tangle.
-#line 3188 "lit/mechanics.nw"
+#line 3208 "lit/mechanics.nw"
 #include <catch2/catch.hpp>
 #include <limits>
 #include <random>
@@ -15,7 +15,7 @@ using Catch::Matchers::Contains;
 
 namespace {
 // <<Compare equations of motion with the Lagrange reference>>
-#line 2982 "lit/mechanics.nw"
+#line 3002 "lit/mechanics.nw"
 void compare(MechanicalSystem<double>& S, const verimob::test::LagrangeModel& ref, const Eigen::VectorXd& q,
              const Eigen::VectorXd& qd) {
     Eigen::MatrixXd M; Eigen::VectorXd Q;
@@ -38,7 +38,7 @@ BMat to_big(const Eigen::Matrix3d& A) {
 }
 BVec to_big(const Eigen::Vector3d& v) { return {Big(v(0)), Big(v(1)), Big(v(2))}; }
 // <<Build an arm loaded by two point forces>>
-#line 3220 "lit/mechanics.nw"
+#line 3240 "lit/mechanics.nw"
 const Eigen::Vector3d arm_l1(0.2, 0.1, -0.7), arm_l2(0.0, 0.4, -0.3), arm_u(0.6, 0.0, 0.8), arm_c(0.0, 0.1, -0.2);
 const Eigen::Vector3d tip_F(1.5, -0.7, 2.0), tip_N(0.3, 0.2, -0.4), elbow_F(-0.8, 0.5, 0.0);
 Eigen::Matrix3d arm_inertia() {
@@ -80,7 +80,7 @@ verimob::test::LagrangeModel loaded_arm_reference() {
     return m;
 }
 // <<Build a spatial chain with a spherical and a double-revolute joint>>
-#line 3303 "lit/mechanics.nw"
+#line 3323 "lit/mechanics.nw"
 const Eigen::Vector3d sj_c1(0.05, -0.1, -0.4), sj_l(0.1, -0.2, -0.8), sj_u1(0.0, 0.6, 0.8),
     sj_d(0.3, 0.0, -0.1), sj_c3(0.0, 0.2, -0.3), sj_F(0.4, -0.3, 1.2);
 Eigen::Matrix3d sj_inertia(double s) {
@@ -106,7 +106,7 @@ template <class t> MechanicalSystem<t> spherical_chain() {
     return MechanicalSystem<t>(q, chain, K0, zAxis);
 }
 // <<Write the spatial chain's reference by explicit rotations>>
-#line 3330 "lit/mechanics.nw"
+#line 3350 "lit/mechanics.nw"
 verimob::test::LagrangeModel spherical_chain_reference() {
     using namespace verimob::test;
     BMat zero; for (auto& row : zero) for (auto& e : row) e = Big(0.0);
@@ -127,7 +127,7 @@ verimob::test::LagrangeModel spherical_chain_reference() {
     return m;
 }
 // <<Build a body on a spherical joint with the sequence z, x, z>>
-#line 3352 "lit/mechanics.nw"
+#line 3372 "lit/mechanics.nw"
 MechanicalSystem<double> euler_body() {
     MoFrame K0, K1;
     MoAngularVariable a("a"), b("b"), c("c");
@@ -148,7 +148,7 @@ verimob::test::LagrangeModel euler_body_reference() {
     return m;
 }
 // <<Solve and compare in 200 bits for the interval tests>>
-#line 3413 "lit/mechanics.nw"
+#line 3433 "lit/mechanics.nw"
 constexpr double reference_margin = 1e-16;
 bool encloses(const Interval& x, const Big& ref) {
     const double m = reference_margin * (1.0 + std::fabs(ref.to_double()));
@@ -176,7 +176,7 @@ std::vector<Big> big_vector(const Eigen::VectorXd& v) {
     return r;
 }
 // <<Make a model family of the spatial chain>>
-#line 3481 "lit/mechanics.nw"
+#line 3501 "lit/mechanics.nw"
 struct SphericalChainParams {};
 template <class t> struct SphericalChainModel {
     explicit SphericalChainModel(const SphericalChainParams&) : system(spherical_chain<t>()) {}
@@ -192,11 +192,11 @@ Eigen::VectorXd rk4(const SphericalFamily& f, Eigen::VectorXd x, double t_end, i
     }
     return x;
 }
-#line 3209 "lit/mechanics.nw"
+#line 3229 "lit/mechanics.nw"
 }  // namespace
 
 // <<Test point forces against Lagrange's equations>>
-#line 3263 "lit/mechanics.nw"
+#line 3283 "lit/mechanics.nw"
 TEST_CASE("point forces and moments give the generalised force J^T F + Omega^T N", "[mechanics][joints][forces]") {
     auto S = loaded_arm<double>();
     const auto ref = loaded_arm_reference();
@@ -222,7 +222,7 @@ TEST_CASE("point forces refuse non-finite data, naming the frame", "[mechanics][
                     MechanicsError);
 }
 // <<Test the spherical and double-revolute joints against Lagrange's equations>>
-#line 3379 "lit/mechanics.nw"
+#line 3399 "lit/mechanics.nw"
 TEST_CASE("spherical and double-revolute joints: M and Q agree with Lagrange", "[mechanics][joints]") {
     auto S = spherical_chain<double>();
     const auto ref = spherical_chain_reference();
@@ -247,7 +247,7 @@ TEST_CASE("spherical and double-revolute joints: M and Q agree with Lagrange", "
     }
 }
 // <<Test the spherical and double-revolute joints in intervals>>
-#line 3442 "lit/mechanics.nw"
+#line 3462 "lit/mechanics.nw"
 TEST_CASE("spherical and double-revolute joints in intervals contain the 200-bit reference",
           "[mechanics][joints][interval]") {
     const auto SI = spherical_chain<Interval>();
@@ -275,7 +275,7 @@ TEST_CASE("spherical and double-revolute joints in intervals contain the 200-bit
     }
 }
 // <<Test the spherical and double-revolute joints in the AD types>>
-#line 3499 "lit/mechanics.nw"
+#line 3519 "lit/mechanics.nw"
 TEST_CASE("spherical and double-revolute joints in F<double>, T<double> and T<Interval>", "[mechanics][joints][ad]") {
     const SphericalFamily family;
     Eigen::VectorXd x(10); x << 0.7, -0.5, 2.1, -1.3, 0.4, 0.8, -0.6, 0.3, 1.1, -0.9;
@@ -323,7 +323,7 @@ TEST_CASE("spherical and double-revolute joints on Taylor models enclose the 200
     }
 }
 // <<Test bad spherical and double-revolute joints>>
-#line 3554 "lit/mechanics.nw"
+#line 3574 "lit/mechanics.nw"
 TEST_CASE("spherical and double-revolute joints: bad joints and chains are refused, naming the joint",
           "[mechanics][joints][errors]") {
     MoFrame K0("K0"), K1("K1"), K2("K2"), K9("K9");
@@ -362,7 +362,7 @@ TEST_CASE("the spherical joint is singular where its first and third axes coinci
     CHECK_NOTHROW(SI.rhs(x, Interval(0.0)));
 }
 // <<Test a MOBILE model in double as printed>>
-#line 3598 "lit/mechanics.nw"
+#line 3618 "lit/mechanics.nw"
 TEST_CASE("a MOBILE model in double compiles as printed", "[mechanics][joints][mobile]") {
     MoFrame KO, K1, K2;
     MoAngularVariable beta;

@@ -1,5 +1,5 @@
 // Tangled from lit/mechanics.nw by notangle; do not edit: edit lit/mechanics.nw and run make tangle.
-#line 2770 "lit/mechanics.nw"
+#line 2790 "lit/mechanics.nw"
 #include <random>
 #include <thread>
 #include "verimob/models/double_pendulum.hpp"
@@ -7,7 +7,7 @@
 
 namespace {
 // <<Compare a double with a 200-bit value>>
-#line 2785 "lit/mechanics.nw"
+#line 2805 "lit/mechanics.nw"
 bool close(double x, const Big& ref, double tol) {
     const double r = ref.to_double();
     return std::fabs(x - r) <= tol * std::max(1.0, std::fabs(r));
@@ -16,11 +16,11 @@ DoublePendulumEquations<Big> big_closed_form(const Eigen::VectorXd& x, const Dou
     return double_pendulum_equations<Big>(Big(x(0)), Big(x(1)), Big(x(2)), Big(x(3)), Big(mid(p.m1)),
                                           Big(mid(p.m2)), Big(mid(p.l1)), Big(mid(p.l2)), Big("9.81"));
 }
-#line 2777 "lit/mechanics.nw"
+#line 2797 "lit/mechanics.nw"
 }  // namespace
 
 // <<Test the double pendulum against the closed form in double>>
-#line 2796 "lit/mechanics.nw"
+#line 2816 "lit/mechanics.nw"
 TEST_CASE("double pendulum: M and Q agree with the Lagrange closed form", "[mechanics][pendulum]") {
     std::mt19937_64 rng(2026);
     std::uniform_real_distribution<double> angle(-3.2, 3.2), rate(-4.0, 4.0), par(0.3, 2.5);
@@ -46,7 +46,7 @@ TEST_CASE("double pendulum: M and Q agree with the Lagrange closed form", "[mech
     CHECK(M0(0, 0) == 5.0); CHECK(M0(0, 1) == 2.0); CHECK(M0(1, 1) == 1.0);
 }
 // <<Test that interval evaluations contain the point evaluations>>
-#line 2836 "lit/mechanics.nw"
+#line 2856 "lit/mechanics.nw"
 TEST_CASE("double pendulum: interval evaluation over boxes contains point evaluations", "[mechanics][pendulum][interval]") {
     std::mt19937_64 rng(77);
     std::uniform_real_distribution<double> angle(-3.0, 3.0), rate(-3.0, 3.0), unit(0.0, 1.0);
@@ -76,7 +76,7 @@ TEST_CASE("double pendulum: interval evaluation over boxes contains point evalua
     }
 }
 // <<Test the model family>>
-#line 2871 "lit/mechanics.nw"
+#line 2891 "lit/mechanics.nw"
 TEST_CASE("model family: dimension, names, caching per arithmetic, shared copies", "[mechanics][family]") {
     ModelFamily<DoublePendulum, DoublePendulumParams> family;
     CHECK(family.dim() == 4);

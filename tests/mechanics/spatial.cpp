@@ -1,5 +1,5 @@
 // Tangled from lit/mechanics.nw by notangle; do not edit: edit lit/mechanics.nw and run make tangle.
-#line 2961 "lit/mechanics.nw"
+#line 2981 "lit/mechanics.nw"
 #include <catch2/catch.hpp>
 #include <random>
 #include "verimob/mobile_names.hpp"
@@ -11,7 +11,7 @@ using verimob::test::BVec;
 
 namespace {
 // <<Compare equations of motion with the Lagrange reference>>
-#line 2982 "lit/mechanics.nw"
+#line 3002 "lit/mechanics.nw"
 void compare(MechanicalSystem<double>& S, const verimob::test::LagrangeModel& ref, const Eigen::VectorXd& q,
              const Eigen::VectorXd& qd) {
     Eigen::MatrixXd M; Eigen::VectorXd Q;
@@ -34,7 +34,7 @@ BMat to_big(const Eigen::Matrix3d& A) {
 }
 BVec to_big(const Eigen::Vector3d& v) { return {Big(v(0)), Big(v(1)), Big(v(2))}; }
 // <<Build the spatial rigid body on two revolute joints>>
-#line 3006 "lit/mechanics.nw"
+#line 3026 "lit/mechanics.nw"
 const Eigen::Vector3d link_a(0.3, -0.2, 0.5), axis_u(0.0, 0.6, 0.8), com_c(0.1, 0.2, -0.5);
 Eigen::Matrix3d body_inertia() {
     Eigen::Matrix3d I;
@@ -67,7 +67,7 @@ verimob::test::LagrangeModel spatial_body_reference() {
     return m;
 }
 // <<Build the cart pendulum with spring and muscle>>
-#line 3045 "lit/mechanics.nw"
+#line 3065 "lit/mechanics.nw"
 constexpr double k_spring = 40.0, rest = 1.7, damping = 0.8, P_muscle = 3.0, T_muscle = 0.4, rod = 0.9;
 const Eigen::Vector3d pend_c(0.05, 0.0, -0.1);
 Eigen::Matrix3d pend_inertia() {
@@ -114,7 +114,7 @@ verimob::test::LagrangeModel cart_pendulum_reference() {
     return m;
 }
 // <<Build a chain with a rotated link>>
-#line 3129 "lit/mechanics.nw"
+#line 3149 "lit/mechanics.nw"
 const Eigen::Vector3d tilt_l(0.2, 0.0, -0.6), tilt_c(0.0, 0.3, -0.2);
 Eigen::Matrix3d rot_z(double a) {
     Eigen::Matrix3d R;
@@ -143,11 +143,11 @@ verimob::test::LagrangeModel tilted_chain_reference() {
                         [=](const std::vector<Big>& q) { return badd(bmul(brot(0, q[0]), l), bmul(R3(q), c)); }, R3});
     return m;
 }
-#line 2975 "lit/mechanics.nw"
+#line 2995 "lit/mechanics.nw"
 }  // namespace
 
 // <<Test the spatial body and the cart pendulum against Lagrange's equations>>
-#line 3093 "lit/mechanics.nw"
+#line 3113 "lit/mechanics.nw"
 TEST_CASE("spatial rigid body on revolute joints about z and a general axis", "[mechanics][spatial]") {
     auto S = spatial_body();
     const auto ref = spatial_body_reference();
@@ -176,7 +176,7 @@ TEST_CASE("prismatic-revolute cart pendulum with spring-damper and muscle force"
     CHECK(contains(SI.rhs(x.cast<Interval>(), Interval(0.0)), S.rhs(x, 0.0)));
 }
 // <<Test the chain with a rotated link against Lagrange's equations>>
-#line 3160 "lit/mechanics.nw"
+#line 3180 "lit/mechanics.nw"
 TEST_CASE("a rigid link with a constant rotation, and a joint about a turned y axis", "[mechanics][spatial]") {
     auto S = tilted_chain();
     const auto ref = tilted_chain_reference();

@@ -1,12 +1,12 @@
 // Tangled from lit/mechanics.nw by notangle; do not edit: edit lit/mechanics.nw and run make tangle.
-#line 3886 "lit/mechanics.nw"
+#line 3906 "lit/mechanics.nw"
 #include "verimob/taylor_model.hpp"
 #include "verimob/models/double_pendulum.hpp"
 #include "../support/prelude.hpp"
 #include "../support/ode_reference.hpp"
 
 // <<Test Taylor models as the scalar of transmission elements>>
-#line 3855 "lit/mechanics.nw"
+#line 3875 "lit/mechanics.nw"
 TEST_CASE("transmission elements run on Taylor models and enclose the 200-bit formula", "[mechanics][taylormodel]") {
     static_assert(Scalar<TaylorModel>);
     const Vector3<TaylorModel> e(TaylorModel::variable(4, 1, 0), TaylorModel(1.0), TaylorModel(0.0));

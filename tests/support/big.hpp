@@ -1,5 +1,5 @@
 // Tangled from lit/interval.nw by notangle; do not edit: edit lit/interval.nw and run make tangle.
-#line 1803 "lit/interval.nw"
+#line 1901 "lit/interval.nw"
 // tests/support/big.hpp — 200-bit MPFR numbers for independent reference values.
 #pragma once
 #include <mpfr.h>
@@ -29,7 +29,7 @@ private:
     mpfr_t v_;
 };
 // <<Define the arithmetic of 200-bit test numbers>>
-#line 1837 "lit/interval.nw"
+#line 1935 "lit/interval.nw"
 inline Big operator+(const Big& a, const Big& b) { return Big::apply(mpfr_add, a, b); }
 inline Big operator-(const Big& a, const Big& b) { return Big::apply(mpfr_sub, a, b); }
 inline Big operator*(const Big& a, const Big& b) { return Big::apply(mpfr_mul, a, b); }
@@ -55,7 +55,7 @@ inline bool operator<(const Big& a, const Big& b) { return cmp(a, b) < 0; }
 // lo <= a <= hi, compared exactly
 inline bool inside(const Big& a, double lo, double hi) { return cmp(a, lo) >= 0 && cmp(a, hi) <= 0; }
 // <<Compute the pendulum's period in 200 bits>>
-#line 1875 "lit/interval.nw"
+#line 1973 "lit/interval.nw"
 inline Big agm(Big a, Big b) {
     for (int j = 0; j < 40 && !mpfr_equal_p(a.get(), b.get()); ++j) {
         const Big next_a = Big(0.5) * (a + b);
@@ -68,5 +68,5 @@ inline Big elliptic_k(const Big& k) { return big_pi() / (Big(2.0) * agm(Big(1.0)
 inline Big pendulum_period(const Big& g, const Big& L, const Big& theta0) {
     return Big(4.0) * sqrt(L / g) * elliptic_k(sin(theta0 / Big(2.0)));
 }
-#line 1833 "lit/interval.nw"
+#line 1931 "lit/interval.nw"
 }  // namespace verimob::test

@@ -1,5 +1,5 @@
 // Tangled from lit/interval.nw by notangle; do not edit: edit lit/interval.nw and run make tangle.
-#line 2731 "lit/interval.nw"
+#line 3121 "lit/interval.nw"
 // tests/support/flushing.hpp — run code as a caller with flush-to-zero and denormals-are-zero set.
 #pragma once
 #if defined(__x86_64__) && defined(__SSE2_MATH__)
@@ -8,7 +8,7 @@
 
 namespace verimob::test {
 // <<Set flush-to-zero and denormals-are-zero for a block>>
-#line 2743 "lit/interval.nw"
+#line 3133 "lit/interval.nw"
 // FTZ and DAZ for the lifetime of the object; run(op) calls op and counts the calls after
 // which the caller's bits were not set any more.
 #if defined(__x86_64__) && defined(__SSE2_MATH__)
@@ -35,5 +35,5 @@ struct Flushing {                                          // no flush bits on t
     int lost() const { return 0; }
 };
 #endif
-#line 2739 "lit/interval.nw"
+#line 3129 "lit/interval.nw"
 }  // namespace verimob::test

@@ -1,5 +1,5 @@
 // Tangled from lit/mechanics.nw by notangle; do not edit: edit lit/mechanics.nw and run make tangle.
-#line 2616 "lit/mechanics.nw"
+#line 2636 "lit/mechanics.nw"
 // tests/support/mechanics_reference.hpp — 200-bit Lagrange references for spatial chains (lit/mechanics.nw).
 #pragma once
 #include <array>
@@ -9,7 +9,7 @@
 
 namespace verimob::test {
 // <<Define the 200-bit vector algebra of the reference>>
-#line 2630 "lit/mechanics.nw"
+#line 2650 "lit/mechanics.nw"
 using BVec = std::array<Big, 3>;
 using BMat = std::array<BVec, 3>;          // row-major
 inline BMat bmul(const BMat& A, const BMat& B) {
@@ -41,7 +41,7 @@ inline BMat brot(const BVec& u, const Big& q) {     // Rodrigues, u a unit vecto
     return R;
 }
 // <<Evaluate Lagrange's equations in 200-bit arithmetic>>
-#line 2663 "lit/mechanics.nw"
+#line 2683 "lit/mechanics.nw"
 using PositionFn = std::function<BVec(const std::vector<Big>&)>;
 using RotationFn = std::function<BMat(const std::vector<Big>&)>;
 struct RefBody { Big m; BMat I; PositionFn p; RotationFn R; };
@@ -58,7 +58,7 @@ struct LagrangeResult { std::vector<std::vector<Big>> M; std::vector<Big> Q; };
 inline std::vector<Big> shifted(std::vector<Big> q, std::size_t i, const Big& h) { q[i] = q[i] + h; return q; }
 
 // <<Form the 200-bit position and angular Jacobians of a point>>
-#line 2684 "lit/mechanics.nw"
+#line 2704 "lit/mechanics.nw"
 struct RefJacobians { std::vector<BVec> J, W; };                      // d p / d q_i and Omega_i, in K0
 inline RefJacobians reference_jacobians(const PositionFn& p, const RotationFn& Rf, const std::vector<Big>& q,
                                         const Big& h) {
@@ -81,7 +81,7 @@ inline RefJacobians reference_jacobians(const PositionFn& p, const RotationFn& R
     return r;
 }
 // <<Form the 200-bit mass matrix from position Jacobians>>
-#line 2708 "lit/mechanics.nw"
+#line 2728 "lit/mechanics.nw"
 inline std::vector<std::vector<Big>> reference_mass_matrix(const LagrangeModel& m, const std::vector<Big>& q) {
     const std::size_t n = q.size();
     std::vector<std::vector<Big>> M(n, std::vector<Big>(n, Big(0.0)));
@@ -100,7 +100,7 @@ inline std::vector<std::vector<Big>> reference_mass_matrix(const LagrangeModel& 
     return M;
 }
 // <<Form the 200-bit generalised forces from Lagrange's equations>>
-#line 2728 "lit/mechanics.nw"
+#line 2748 "lit/mechanics.nw"
 inline Big reference_potential(const LagrangeModel& m, const std::vector<Big>& q) {
     Big V(0.0);
     for (const RefBody& b : m.bodies) V = V + b.m * m.g * b.p(q)[2];
@@ -133,5 +133,5 @@ inline LagrangeResult reference_equations(const LagrangeModel& m, const std::vec
     }
     return r;
 }
-#line 2626 "lit/mechanics.nw"
+#line 2646 "lit/mechanics.nw"
 }  // namespace verimob::test

@@ -25,73 +25,96 @@
 namespace verimob {
 
 namespace detail {
+// <<Bound the endpoint products in round-up mode>>
+#line 436 "lit/interval.nw"
+#if defined(__x86_64__) && defined(__SSE2_MATH__)
+// [a0 + min{ac, ad, bc, bd}, b0 + max{...}] in round-up mode; the lower bound as
+// -((-a0) + max{(-a)c, (-a)d, (-b)c, (-b)d})
+inline std::pair<double, double> upward_endpoint_products(double a, double b, double c, double d,
+                                                          double a0, double b0) noexcept {
+    double na = -a, nb = -b, na0 = -a0;                       // exact negations, hidden below
+    asm volatile("" : "+x"(a), "+x"(b), "+x"(c), "+x"(d), "+x"(na), "+x"(nb), "+x"(na0), "+x"(b0));
+    double hi = b0 + std::max(std::max(a * c, a * d), std::max(b * c, b * d));
+    double nlo = na0 + std::max(std::max(na * c, na * d), std::max(nb * c, nb * d));
+    asm volatile("" : "+x"(hi), "+x"(nlo));
+    return {-nlo, hi};
+}
+#endif
 // <<Define the MXCSR rounding object>>
-#line 235 "lit/interval.nw"
+#line 272 "lit/interval.nw"
 #if defined(__x86_64__) && defined(__SSE2_MATH__)
 struct MxcsrRounding {
     using unprotected_rounding = MxcsrRounding;
     MxcsrRounding() noexcept {
         asm volatile("stmxcsr %0" : "=m"(saved_));
-        if (saved_ & kFlush) [[unlikely]] {              // Boost's sign tests must see subnormals
-            const unsigned w = saved_ & ~kFlush;
-            asm volatile("ldmxcsr %0" : : "m"(w));
-        }
+        word_ = saved_;
+        if (saved_ & kFlush) [[unlikely]] load(saved_ & ~kFlush);   // Boost's sign tests must see subnormals
     }
-    ~MxcsrRounding() { asm volatile("ldmxcsr %0" : : "m"(saved_)); }
+    ~MxcsrRounding() {
+        if (word_ != saved_) asm volatile("ldmxcsr %0" : : "m"(saved_));
+    }
     MxcsrRounding(const MxcsrRounding&) = delete;
     MxcsrRounding& operator=(const MxcsrRounding&) = delete;
     void init() noexcept {}
     
 // <<Switch the MXCSR mode and make the operands opaque>>
-#line 271 "lit/interval.nw"
-static constexpr unsigned kNearest = 0x0000u, kDown = 0x2000u, kUp = 0x4000u;
+#line 312 "lit/interval.nw"
+static constexpr unsigned kNearest = 0x0000u, kUp = 0x4000u;
 static constexpr unsigned kFlush = 0x8000u | 0x0040u;            // FTZ, DAZ
 static constexpr unsigned kClear = 0x6000u | kFlush;               // and RC
-void mode(unsigned rc, double& a, double& b) const noexcept {
-    const unsigned w = (saved_ & ~kClear) | rc;
-    asm volatile("ldmxcsr %2" : "+x"(a), "+x"(b) : "m"(w));
+void load(unsigned w) noexcept {
+    word_ = w;
+    asm volatile("ldmxcsr %0" : : "m"(word_));
 }
-void mode(unsigned rc, double& a) const noexcept {
+void ensure(unsigned rc) noexcept {                  // no write if MXCSR holds the word already
     const unsigned w = (saved_ & ~kClear) | rc;
-    asm volatile("ldmxcsr %1" : "+x"(a) : "m"(w));
+    if (word_ != w) load(w);
 }
-void mode(unsigned rc, double& a, double& b, double& c, double& d, double& e) const noexcept {
-    const unsigned w = (saved_ & ~kClear) | rc;
-    asm volatile("ldmxcsr %5" : "+x"(a), "+x"(b), "+x"(c), "+x"(d), "+x"(e) : "m"(w));
+void mode(unsigned rc, double& a, double& b) noexcept {
+    ensure(rc);
+    asm volatile("" : "+x"(a), "+x"(b));
+}
+void mode(unsigned rc, double& a) noexcept {
+    ensure(rc);
+    asm volatile("" : "+x"(a));
 }
 static double done(double r) noexcept {
     asm volatile("" : "+x"(r));
     return r;
 }
-#line 250 "lit/interval.nw"
+#line 287 "lit/interval.nw"
     
 // <<Define the directed operations of the MXCSR rounding object>>
-#line 297 "lit/interval.nw"
-double add_down(double x, double y) noexcept { mode(kDown, x, y); return done(x + y); }
+#line 346 "lit/interval.nw"
 double add_up(double x, double y) noexcept { mode(kUp, x, y); return done(x + y); }
-double sub_down(double x, double y) noexcept { mode(kDown, x, y); return done(x - y); }
 double sub_up(double x, double y) noexcept { mode(kUp, x, y); return done(x - y); }
-double mul_down(double x, double y) noexcept { mode(kDown, x, y); return done(x * y); }
 double mul_up(double x, double y) noexcept { mode(kUp, x, y); return done(x * y); }
-double div_down(double x, double y) noexcept { mode(kDown, x, y); return done(x / y); }
 double div_up(double x, double y) noexcept { mode(kUp, x, y); return done(x / y); }
+// lower bounds by negation: down(x op y) = -up((-x) op' y), op' = op with + and - exchanged
+double add_down(double x, double y) noexcept { double n = -x; mode(kUp, n, y); return -done(n - y); }
+double sub_down(double x, double y) noexcept { double n = -x; mode(kUp, n, y); return -done(n + y); }
+double mul_down(double x, double y) noexcept { double n = -x; mode(kUp, n, y); return -done(n * y); }
+double div_down(double x, double y) noexcept { double n = -x; mode(kUp, n, y); return -done(n / y); }
 double median(double x, double y) noexcept { mode(kNearest, x, y); return done((x + y) / 2); }
-double sqrt_down(double x) noexcept { mode(kDown, x); return done(std::sqrt(x)); }
 double sqrt_up(double x) noexcept { mode(kUp, x); return done(std::sqrt(x)); }
+// <<Round a square root down in round-up mode>>
+#line 400 "lit/interval.nw"
+double sqrt_down(double x) noexcept {
+    mode(kUp, x);
+    const double s = done(std::sqrt(x)), p = done(s * s);
+    const std::uint64_t bits = std::bit_cast<std::uint64_t>(s);
+    if (bits - 1 >= 0x7fefffffffffffffu) return s;             // s = +-0, negative, inf or NaN
+    if (std::bit_cast<std::uint64_t>(p) == std::bit_cast<std::uint64_t>(x)) return s;   // s s = x
+    return std::bit_cast<double>(bits - 1);                      // the double below s
+}
+#line 358 "lit/interval.nw"
 double int_down(double x) noexcept { return std::floor(x); }
 double int_up(double x) noexcept { return std::ceil(x); }
-// <<Bound the endpoint products in two mode switches>>
-#line 339 "lit/interval.nw"
-// [a0 + min{ac, ad, bc, bd}, b0 + max{...}], the lower bound rounded down, the upper up
 std::pair<double, double> endpoint_products(double a, double b, double c, double d, double a0,
-                                            double b0) const noexcept {
-    mode(kDown, a, b, c, d, a0);
-    const double lo = done(a0 + std::min(std::min(a * c, a * d), std::min(b * c, b * d)));
-    mode(kUp, a, b, c, d, b0);
-    const double hi = done(b0 + std::max(std::max(a * c, a * d), std::max(b * c, b * d)));
-    return {lo, hi};
+                                            double b0) noexcept {
+    ensure(kUp);
+    return upward_endpoint_products(a, b, c, d, a0, b0);
 }
-#line 311 "lit/interval.nw"
 template <class U> double conv_down(const U& v) noexcept { return exact_double(v); }
 template <class U> double conv_up(const U& v) noexcept { return exact_double(v); }
 template <class U> static double exact_double(const U& v) noexcept {
@@ -100,25 +123,25 @@ template <class U> static double exact_double(const U& v) noexcept {
                   "MxcsrRounding converts only types whose values are doubles");
     return static_cast<double>(v);
 }
-#line 251 "lit/interval.nw"
+#line 288 "lit/interval.nw"
 private:
-    unsigned saved_;
+    unsigned saved_, word_;                                  // the caller's MXCSR; MXCSR now
 };
 using Rounding = MxcsrRounding;
 #else
 using Rounding = boost::numeric::interval_lib::save_state<
     boost::numeric::interval_lib::rounded_arith_std<double>>;
 #endif
-#line 356 "lit/interval.nw"
+#line 458 "lit/interval.nw"
 using BoostInterval = boost::numeric::interval<
     double, boost::numeric::interval_lib::policies<
                 Rounding, boost::numeric::interval_lib::checking_base<double>>>;
 // <<Multiply and add with the endpoint kernel>>
-#line 365 "lit/interval.nw"
+#line 467 "lit/interval.nw"
 inline BoostInterval endpoint_product(const BoostInterval& x, const BoostInterval& y,
                                       const BoostInterval& acc = BoostInterval(0.0)) noexcept {
 #if defined(__x86_64__) && defined(__SSE2_MATH__)
-    const MxcsrRounding rnd;
+    MxcsrRounding rnd;
     const auto [lo, hi] = rnd.endpoint_products(x.lower(), x.upper(), y.lower(), y.upper(),
                                                 acc.lower(), acc.upper());
     return BoostInterval(lo, hi, true);
@@ -127,7 +150,7 @@ inline BoostInterval endpoint_product(const BoostInterval& x, const BoostInterva
 #endif
 }
 // <<Clear flush-to-zero and denormals-are-zero for a scope>>
-#line 418 "lit/interval.nw"
+#line 520 "lit/interval.nw"
 #if defined(__x86_64__) && defined(__SSE2_MATH__)
 class IeeeScope {
 public:
@@ -160,7 +183,7 @@ struct IeeeScope {                 // other machines: no flush bits to clear
 };
 #endif
 // <<Compare doubles without reading them as floating point>>
-#line 472 "lit/interval.nw"
+#line 574 "lit/interval.nw"
 inline std::int64_t order_key(double x) noexcept {
     const std::int64_t i = std::bit_cast<std::int64_t>(x);
     return i >= 0 ? i : -(i & std::numeric_limits<std::int64_t>::max());
@@ -175,7 +198,7 @@ inline double magnitude(double a) noexcept {             // |a|, by clearing the
     return std::bit_cast<double>(std::bit_cast<std::uint64_t>(a) & ~(std::uint64_t(1) << 63));
 }
 // <<Evaluate an MPFR function at a double in directed rounding>>
-#line 527 "lit/interval.nw"
+#line 629 "lit/interval.nw"
 using MpfrFunction = int (*)(mpfr_ptr, mpfr_srcptr, mpfr_rnd_t);
 
 struct MpfrScratch {                 // two 53-bit registers per thread
@@ -204,7 +227,7 @@ inline double directed_mpfr(MpfrFunction f, double x, mpfr_rnd_t rnd) {
 using detail::BoostInterval;
 
 // <<Declare the interval error>>
-#line 567 "lit/interval.nw"
+#line 669 "lit/interval.nw"
 class IntervalError : public std::domain_error {
 public:
     using std::domain_error::domain_error;
@@ -213,7 +236,7 @@ public:
 #line 60 "lit/interval.nw"
 class Interval {
 // <<Construct an interval and read its bounds>>
-#line 582 "lit/interval.nw"
+#line 684 "lit/interval.nw"
 public:
     Interval() noexcept : b_(0.0, 0.0) {}
     Interval(double x) : b_(x, x) {                       // NOLINT: exact
@@ -230,7 +253,7 @@ public:
     double upper() const noexcept { return b_.upper(); }
     const BoostInterval& boost() const noexcept { return b_; }
 // <<Check the bounds of a new interval>>
-#line 607 "lit/interval.nw"
+#line 709 "lit/interval.nw"
 private:
     struct Unchecked {};
     Interval(const BoostInterval& b, Unchecked) noexcept : b_(b) {}
@@ -252,7 +275,7 @@ private:
     }
     BoostInterval b_;
 // <<Declare the compound assignments of an interval>>
-#line 640 "lit/interval.nw"
+#line 742 "lit/interval.nw"
 public:
     // For results that are valid by construction (Boost's negation, sqrt, abs).
     static Interval unchecked(const BoostInterval& b) noexcept { return Interval(b, Unchecked{}); }
@@ -264,7 +287,7 @@ public:
 };
 
 // <<Check the result of an interval operation>>
-#line 650 "lit/interval.nw"
+#line 752 "lit/interval.nw"
 inline std::string describe(const Interval& x);   // "[lo, hi]", rounded outward
 
 inline bool is_bounded(const Interval& x) noexcept {
@@ -288,7 +311,7 @@ inline Interval checked_result(const BoostInterval& r, const char* op, const Int
     return checked_result_slow(r, op, x, y);
 }
 // <<Define the four interval operations>>
-#line 681 "lit/interval.nw"
+#line 783 "lit/interval.nw"
 inline Interval operator+(const Interval& x, const Interval& y) {
     return checked_result(x.boost() + y.boost(), "+", x, y);
 }
@@ -314,7 +337,7 @@ inline Interval& Interval::operator-=(const Interval& y) { return *this = *this 
 inline Interval& Interval::operator*=(const Interval& y) { return *this = *this * y; }
 inline Interval& Interval::operator/=(const Interval& y) { return *this = *this / y; }
 // <<Add a product in one rounding object>>
-#line 712 "lit/interval.nw"
+#line 814 "lit/interval.nw"
 inline void add_product(Interval& acc, const Interval& x, const Interval& y) {
     if (is_bounded(acc) && is_bounded(x) && is_bounded(y)) [[likely]] {
         const BoostInterval r = detail::endpoint_product(x.boost(), y.boost(), acc.boost());
@@ -326,7 +349,7 @@ inline void add_product(Interval& acc, const Interval& x, const Interval& y) {
     acc += x * y;                                 // names the operands if it fails
 }
 // <<Mix intervals with doubles>>
-#line 791 "lit/interval.nw"
+#line 889 "lit/interval.nw"
 inline Interval operator+(const Interval& x, double y) { return x + Interval(y); }
 inline Interval operator+(double x, const Interval& y) { return Interval(x) + y; }
 inline Interval operator-(const Interval& x, double y) { return x - Interval(y); }
@@ -337,7 +360,7 @@ inline Interval operator/(const Interval& x, double y) { return x / Interval(y);
 inline Interval operator/(double x, const Interval& y) { return Interval(x) / y; }
 inline Interval operator+(const Interval& x) { return x; }
 // <<Compare intervals as sets>>
-#line 807 "lit/interval.nw"
+#line 905 "lit/interval.nw"
 inline bool operator==(const Interval& x, const Interval& y) noexcept {
     return detail::same(x.lower(), y.lower()) && detail::same(x.upper(), y.upper());
 }
@@ -350,41 +373,39 @@ inline bool possibly_less(const Interval& x, const Interval& y) noexcept {
 inline bool certainly_positive(const Interval& x) noexcept { return detail::lt(0.0, x.lower()); }
 inline bool certainly_negative(const Interval& x) noexcept { return detail::lt(x.upper(), 0.0); }
 // <<Define a rounding scope for loops of products>>
-#line 745 "lit/interval.nw"
+#line 845 "lit/interval.nw"
 #if defined(__x86_64__) && defined(__SSE2_MATH__)
 class UpwardScope {
 public:
     UpwardScope() noexcept {
         asm volatile("stmxcsr %0" : "=m"(saved_));
         const unsigned w = (saved_ & ~detail::MxcsrRounding::kClear) | detail::MxcsrRounding::kUp;
-        asm volatile("ldmxcsr %0" : : "m"(w));
+        changed_ = w != saved_;
+        if (changed_) asm volatile("ldmxcsr %0" : : "m"(w));
     }
-    ~UpwardScope() { asm volatile("ldmxcsr %0" : : "m"(saved_)); }
+    ~UpwardScope() {
+        if (changed_) asm volatile("ldmxcsr %0" : : "m"(saved_));
+    }
     UpwardScope(const UpwardScope&) = delete;
     UpwardScope& operator=(const UpwardScope&) = delete;
     
 // <<Accumulate a product in round-up mode>>
-#line 768 "lit/interval.nw"
+#line 872 "lit/interval.nw"
 void fma(Interval& acc, const Interval& x, const Interval& y) const {   // acc += x y
-    double a = x.lower(), b = x.upper(), c = y.lower(), d = y.upper(), nl = -acc.lower(),
-           u = acc.upper();
-    if (std::isfinite(a) && std::isfinite(b) && std::isfinite(c) && std::isfinite(d) &&
-        std::isfinite(nl) && std::isfinite(u)) [[likely]] {
-        double na = -a, nb = -b;
-        asm volatile("" : "+x"(a), "+x"(b), "+x"(c), "+x"(d), "+x"(na), "+x"(nb), "+x"(nl), "+x"(u));
-        double hi = u + std::max(std::max(a * c, a * d), std::max(b * c, b * d));
-        double nlo = nl + std::max(std::max(na * c, na * d), std::max(nb * c, nb * d));
-        asm volatile("" : "+x"(hi), "+x"(nlo));
-        if (std::isfinite(hi) && std::isfinite(nlo)) [[likely]] {
-            acc = Interval::unchecked(BoostInterval(-nlo, hi, true));
+    if (is_bounded(acc) && is_bounded(x) && is_bounded(y)) [[likely]] {
+        const auto [lo, hi] = detail::upward_endpoint_products(x.lower(), x.upper(), y.lower(),
+                                                               y.upper(), acc.lower(), acc.upper());
+        if (std::isfinite(lo) && std::isfinite(hi)) [[likely]] {
+            acc = Interval::unchecked(BoostInterval(lo, hi, true));
             return;
         }
     }
     acc += x * y;                                 // checked, in its own rounding object
 }
-#line 757 "lit/interval.nw"
+#line 860 "lit/interval.nw"
 private:
     unsigned saved_;
+    bool changed_;
 };
 #else
 struct UpwardScope {
@@ -392,7 +413,7 @@ struct UpwardScope {
 };
 #endif
 // <<Define measures of intervals>>
-#line 832 "lit/interval.nw"
+#line 930 "lit/interval.nw"
 inline double mid(const Interval& x) {
     if (!is_bounded(x))
         throw IntervalError("verimob::mid: unbounded interval " + describe(x));
@@ -417,7 +438,7 @@ inline double mig(const Interval& x) noexcept {
     return detail::min_of(detail::magnitude(x.lower()), detail::magnitude(x.upper()));
 }
 // <<Define set operations on intervals>>
-#line 867 "lit/interval.nw"
+#line 965 "lit/interval.nw"
 inline Interval hull(const Interval& x, const Interval& y) {
     return Interval(detail::min_of(x.lower(), y.lower()), detail::max_of(x.upper(), y.upper()));
 }
@@ -444,7 +465,7 @@ inline std::pair<Interval, Interval> bisect(const Interval& x) {
 #line 75 "lit/interval.nw"
 namespace detail {
 // <<Parse one decimal number with MPFR in one direction>>
-#line 1632 "lit/interval.nw"
+#line 1730 "lit/interval.nw"
 // Parses a number starting at s[pos] (after blanks), rounding in direction rnd; advances pos.
 inline double parse_decimal(const std::string& s, std::size_t& pos, mpfr_rnd_t rnd) {
     MpfrScratch& m = mpfr_scratch();
@@ -459,7 +480,7 @@ inline double parse_decimal(const std::string& s, std::size_t& pos, mpfr_rnd_t r
     return mpfr_get_d(m.res, rnd);
 }
 // <<Decide the order of two decimals as written>>
-#line 1656 "lit/interval.nw"
+#line 1754 "lit/interval.nw"
 // true if the decimal at s[lo_at] is larger than the one at s[hi_at] (exactly, as written)
 inline bool decimals_inverted(const std::string& s, std::size_t lo_at, std::size_t hi_at) {
     const mpfr_prec_t prec = static_cast<mpfr_prec_t>(64 + 4 * s.size());
@@ -472,7 +493,7 @@ inline bool decimals_inverted(const std::string& s, std::size_t lo_at, std::size
     return inverted;
 }
 // <<Format a bound rounded outward>>
-#line 1730 "lit/interval.nw"
+#line 1828 "lit/interval.nw"
 inline std::string format_bound(double x, int digits, bool up) {
     if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
     const IeeeScope ieee;
@@ -485,7 +506,7 @@ inline std::string format_bound(double x, int digits, bool up) {
 #line 79 "lit/interval.nw"
 }  // namespace detail
 // <<Print an interval rounded outward>>
-#line 1742 "lit/interval.nw"
+#line 1840 "lit/interval.nw"
 inline std::string to_string(const Interval& x, int digits = 17) {
     digits = std::clamp(digits, 1, 40);
     return "[" + detail::format_bound(x.lower(), digits, false) + ", " +
@@ -497,7 +518,7 @@ inline std::ostream& operator<<(std::ostream& os, const Interval& x) {
     return os << to_string(x, p > 0 && p != 6 ? static_cast<int>(p) : 17);
 }
 // <<Parse a decimal number or interval>>
-#line 1670 "lit/interval.nw"
+#line 1768 "lit/interval.nw"
 inline Interval::Interval(std::string_view text) : b_(0.0, 0.0) {
     const detail::IeeeScope ieee;                  // MPFR converts with floating-point instructions
     const std::string s(text);
@@ -537,7 +558,7 @@ inline Interval::Interval(std::string_view text) : b_(0.0, 0.0) {
     b_ = BoostInterval(lo, hi, true);
 }
 // <<Define the interval literal>>
-#line 1715 "lit/interval.nw"
+#line 1813 "lit/interval.nw"
 inline namespace literals {
 inline Interval operator""_iv(const char* digits) { return Interval(std::string_view(digits)); }
 }
@@ -546,7 +567,7 @@ inline Interval operator""_iv(const char* digits) { return Interval(std::string_
 inline Interval pi_interval();
 namespace detail {
 // <<Enclose a monotone function of MPFR>>
-#line 913 "lit/interval.nw"
+#line 1011 "lit/interval.nw"
 inline Interval increasing(MpfrFunction f, const Interval& x) {
     return Interval(directed_mpfr(f, x.lower(), MPFR_RNDD), directed_mpfr(f, x.upper(), MPFR_RNDU));
 }
@@ -564,7 +585,7 @@ inline Interval checked_overflow(const Interval& r, const char* fn, const Interv
     return r;
 }
 // <<Decide whether an interval may contain a point of a periodic grid>>
-#line 1121 "lit/interval.nw"
+#line 1219 "lit/interval.nw"
 // true if [x] may contain (a + b k) pi for some integer k (never a false "no")
 inline bool may_contain_grid_point_mpfr(const Interval& x, double a, double b) {
     int e = 0;
@@ -596,7 +617,7 @@ inline bool may_contain_grid_point(const Interval& x, double a, double b) {
     return k_lo <= k_hi;                                   // the double quotients are accurate here
 }
 // <<Bound a negative integer power without overflowing on the way>>
-#line 1012 "lit/interval.nw"
+#line 1110 "lit/interval.nw"
 // x^m for x >= 0, m >= 1, with every product rounded down (up = false) or up
 inline double directed_power(double x, unsigned long long m, bool up) {
     Rounding rnd;
@@ -615,7 +636,7 @@ inline double reciprocal_power(double base, unsigned long long m, bool up) {   /
     return up ? rnd.div_up(1.0, p) : rnd.div_down(1.0, p);
 }
 // <<Bound a negative integer power without overflowing on the way>>
-#line 1032 "lit/interval.nw"
+#line 1130 "lit/interval.nw"
 inline Interval negative_power(const Interval& x, int n) {
     if (contains(x, 0.0))
         throw IntervalError("verimob::pow: x^" + std::to_string(n) + " of an interval containing zero: " +
@@ -629,7 +650,7 @@ inline Interval negative_power(const Interval& x, int n) {
     return r;
 }
 // <<Compute the constants of the fast sine once>>
-#line 1326 "lit/interval.nw"
+#line 1424 "lit/interval.nw"
 // pi/2 = p[0] + p[1] + p[2] + tau, tau in [tau_lo, tau_hi], each p[i] a 32-bit number;
 // sin_up[j] >= (-1)^j / (2j+1)!, sin_neg[j] >= -(-1)^j / (2j+1)!; likewise cos_* with (2j)!.
 struct TrigConstants {
@@ -678,7 +699,7 @@ inline const TrigConstants& trig_constants() {
     return c;
 }
 // <<Hide values from the compiler in a rounding window>>
-#line 1379 "lit/interval.nw"
+#line 1477 "lit/interval.nw"
 #if defined(__x86_64__) && defined(__SSE2_MATH__)
 inline void opaque(double& a, double& b) noexcept { asm volatile("" : "+x"(a), "+x"(b)); }
 inline void opaque(double& a, double& b, double& c) noexcept {
@@ -686,7 +707,7 @@ inline void opaque(double& a, double& b, double& c) noexcept {
 }
 #endif
 // <<Bound the reduced argument from above in round-up mode>>
-#line 1390 "lit/interval.nw"
+#line 1488 "lit/interval.nw"
 // >= x - k pi/2 for the integer k = -nk; round-up mode, |k| < 2^20 (the products k p_i are exact)
 inline double reduced_up(const TrigConstants& c, double x, double nk) noexcept {
     const double t = x + nk * c.p[0], t2 = nk * c.p[1];
@@ -695,7 +716,7 @@ inline double reduced_up(const TrigConstants& c, double x, double nk) noexcept {
     return t + (t2 + (nk * c.p[2] + tail));                          // elsewhere: one rounding of r
 }
 // <<Bound a polynomial in a non-negative variable from above>>
-#line 1403 "lit/interval.nw"
+#line 1501 "lit/interval.nw"
 // >= sum_{j < terms} a_j s^j for s in [s_lo, s_hi], s_lo >= 0, given b[j] >= a_j; round-up mode
 inline double polynomial_up(const double* b, int terms, double s_lo, double s_hi) noexcept {
     double q = b[terms - 1];
@@ -703,7 +724,7 @@ inline double polynomial_up(const double* b, int terms, double s_lo, double s_hi
     return q;
 }
 // <<Bound a product of two intervals in round-up mode>>
-#line 1418 "lit/interval.nw"
+#line 1516 "lit/interval.nw"
 #if defined(__x86_64__) && defined(__SSE2_MATH__)
 // For a in [-an, au], b in [-bn, bu]: u >= ab and n >= -ab; round-up mode
 inline void product_up(double an, double au, double bn, double bu, double& n, double& u) noexcept {
@@ -714,7 +735,7 @@ inline void product_up(double an, double au, double bn, double bu, double& n, do
 }
 #endif
 // <<Enclose the sine of a double in one round-up window>>
-#line 1448 "lit/interval.nw"
+#line 1546 "lit/interval.nw"
 // lo <= sin(x + quarter_turns pi/2) <= hi; every integer j with x <= j pi/2 is >= above,
 // every j with j pi/2 <= x is <= below; placed = false if above and below are not known.
 struct SineBounds {
@@ -732,7 +753,7 @@ inline SineBounds sine_bounds_fast(double x, int quarter_turns, int terms = Trig
         const UpwardScope up;
         
 // <<Reduce the argument and find the quadrant>>
-#line 1489 "lit/interval.nw"
+#line 1587 "lit/interval.nw"
 double xp = x, xn = -x;
 opaque(xp, xn);
 const double t = xp * 0x1.45f306dc9c883p-1;                // x * fl(2/pi); any integer k is correct
@@ -740,15 +761,15 @@ double kp = static_cast<double>(static_cast<long long>(t + std::copysign(0.5, t)
 opaque(kp, kn);
 const double rn = reduced_up(c, xn, kp), ru = reduced_up(c, xp, kn);   // r in [-rn, ru]
 const int q = static_cast<int>((static_cast<long long>(kp) + quarter_turns) & 3);
-#line 1464 "lit/interval.nw"
+#line 1562 "lit/interval.nw"
         
 // <<Enclose the square of the reduced argument>>
-#line 1499 "lit/interval.nw"
+#line 1597 "lit/interval.nw"
 const double M = std::max(magnitude(rn), magnitude(ru));                 // |r| <= M
 double m = rn < 0.0 ? magnitude(rn) : ru < 0.0 ? magnitude(ru) : 0.0, mn = -m;   // mig r
 opaque(m, mn);
 const double s_lo = -(mn * m), s_hi = M * M;                            // r^2 in [s_lo, s_hi]
-#line 1465 "lit/interval.nw"
+#line 1563 "lit/interval.nw"
         if (q % 2 == 0) {                                  // sin r = r P(s) + rho
             const double pu = polynomial_up(c.sin_up, terms, s_lo, s_hi);
             const double pn = polynomial_up(c.sin_neg, terms, s_lo, s_hi);
@@ -759,14 +780,14 @@ const double s_lo = -(mn * m), s_hi = M * M;                            // r^2 i
         }
         
 // <<Add the Lagrange remainder>>
-#line 1510 "lit/interval.nw"
+#line 1608 "lit/interval.nw"
 const int degree = 2 * terms + (q % 2 == 0 ? 1 : 0);      // of the first omitted term
 double e = degree % 2 ? M : 1.0;
 for (int i = 0; i < degree / 2; ++i) e *= s_hi;
 e *= c.inverse_factorial_up[degree];                      // >= |r|^degree / degree!
 n += e;
 u += e;
-#line 1474 "lit/interval.nw"
+#line 1572 "lit/interval.nw"
         if (q >= 2) std::swap(n, u);                       // -sin r or -cos r
         opaque(n, u);
         const long long k = static_cast<long long>(kp);
@@ -780,7 +801,7 @@ u += e;
 }
 #endif
 // <<Choose between the fast enclosure and MPFR>>
-#line 1523 "lit/interval.nw"
+#line 1621 "lit/interval.nw"
 // Bounds of sin x (quarter_turns = 0) or cos x (quarter_turns = 1) at a double x
 inline SineBounds sine_bounds(double x, int quarter_turns) {
 #if defined(__x86_64__) && defined(__SSE2_MATH__)
@@ -792,7 +813,7 @@ inline SineBounds sine_bounds(double x, int quarter_turns) {
 #line 96 "lit/interval.nw"
 }  // namespace detail
 // <<Define the monotone elementary functions>>
-#line 932 "lit/interval.nw"
+#line 1030 "lit/interval.nw"
 inline Interval exp(const Interval& x) {
     const detail::IeeeScope ieee;
     return detail::checked_overflow(detail::increasing(mpfr_exp, x), "exp", x);
@@ -817,7 +838,7 @@ inline Interval acos(const Interval& x) {
     return detail::decreasing(mpfr_acos, x);
 }
 // <<Define the algebraic functions>>
-#line 978 "lit/interval.nw"
+#line 1076 "lit/interval.nw"
 inline Interval sqrt(const Interval& x) {
     detail::require_domain(detail::le(0.0, x.lower()), "sqrt", x, "[0, inf)");
     return Interval::unchecked(boost::numeric::sqrt(x.boost()));
@@ -836,7 +857,7 @@ inline Interval pow(const Interval& x, int n) {
     return checked_result(boost::numeric::pow(x.boost(), n), "^", x, Interval(double(n)));
 }
 // <<Define the real power>>
-#line 1056 "lit/interval.nw"
+#line 1154 "lit/interval.nw"
 inline Interval pow(const Interval& x, const Interval& y) {
     const detail::IeeeScope ieee;
     detail::require_domain(x.lower() > 0.0 || (x.lower() == 0.0 && y.lower() > 0.0), "pow", x,
@@ -859,7 +880,7 @@ inline Interval pow(const Interval& x, const Interval& y) {
 // Without this overload pow(x, 2.5) would convert 2.5 to the int 2 and pick pow(x, int).
 inline Interval pow(const Interval& x, double y) { return pow(x, Interval(y)); }
 // <<Define sine, cosine and tangent>>
-#line 1550 "lit/interval.nw"
+#line 1648 "lit/interval.nw"
 namespace detail {
 // some j in [first, last] with j = residue (mod 4)?
 inline bool has_residue(long long first, long long last, long long residue) noexcept {
@@ -897,7 +918,7 @@ inline Interval cos(const Interval& x) {
     return detail::sine_of_interval(x, 1);
 }
 // <<Define sine, cosine and tangent>>
-#line 1593 "lit/interval.nw"
+#line 1691 "lit/interval.nw"
 inline Interval tan(const Interval& x) {
     const detail::IeeeScope ieee;
     if (!is_bounded(x) || detail::may_contain_grid_point(x, 0.5, 1.0))
@@ -905,7 +926,7 @@ inline Interval tan(const Interval& x) {
     return detail::increasing(mpfr_tan, x);
 }
 // <<Define the enclosure of pi>>
-#line 1605 "lit/interval.nw"
+#line 1703 "lit/interval.nw"
 inline Interval pi_interval() {
     static const Interval p = [] {
         const detail::IeeeScope ieee;
@@ -918,7 +939,7 @@ inline Interval pi_interval() {
     return p;
 }
 // <<Teach Verimob the interval>>
-#line 1772 "lit/interval.nw"
+#line 1870 "lit/interval.nw"
 template <> struct ScalarTraits<Interval> {
     using value_type = double;
     static constexpr bool is_enclosure = true;

@@ -17,15 +17,16 @@
 #include <vector>
 #include "verimob/ad.hpp"
 #include "verimob/linalg.hpp"
+#include "verimob/trace.hpp"
 
 namespace verimob {
 // <<Name the coordinate axes>>
-#line 419 "lit/mechanics.nw"
+#line 420 "lit/mechanics.nw"
 enum class Axis { x, y, z };
 inline const char* axis_name(Axis a) { return a == Axis::x ? "x" : a == Axis::y ? "y" : "z"; }
 inline int axis_index(Axis a) { return static_cast<int>(a); }
 // <<Skip the operations with exact zeros>>
-#line 442 "lit/mechanics.nw"
+#line 443 "lit/mechanics.nw"
 template <class T> T sparse_mul(const T& a, const T& b) {
     if (known_zero(a) || known_zero(b)) return T(0.0);
     return a * b;
@@ -40,7 +41,7 @@ template <class T> T sparse_sub(const T& a, const T& b) {
     if (known_zero(a)) return -b;
     return a - b;
 }
-#line 460 "lit/mechanics.nw"
+#line 461 "lit/mechanics.nw"
 template <class T> Vector3<T> zero3() { return Vector3<T>(T(0.0), T(0.0), T(0.0)); }
 template <class T> Matrix3<T> identity3() {
     Matrix3<T> R;
@@ -58,7 +59,7 @@ template <class T> Vector3<T> scale3(const Vector3<T>& a, const T& s) {
     return Vector3<T>(sparse_mul(a(0), s), sparse_mul(a(1), s), sparse_mul(a(2), s));
 }
 // <<Form dot, cross and matrix products of 3-vectors>>
-#line 479 "lit/mechanics.nw"
+#line 480 "lit/mechanics.nw"
 template <class T> T dot(const Vector3<T>& a, const Vector3<T>& b) {
     return sparse_add(sparse_add(sparse_mul(a(0), b(0)), sparse_mul(a(1), b(1))), sparse_mul(a(2), b(2)));
 }
@@ -83,7 +84,7 @@ template <class T> Vector3<T> unit3(Axis a) {
     Vector3<T> e = zero3<T>(); e(axis_index(a)) = T(1.0); return e;
 }
 // <<Declare the mechanics error and the check of finite data>>
-#line 397 "lit/mechanics.nw"
+#line 398 "lit/mechanics.nw"
 class MechanicsError : public std::invalid_argument {
 public:
     using std::invalid_argument::invalid_argument;
@@ -100,7 +101,7 @@ template <class T> void require_finite(const Matrix3<T>& A, const std::string& w
     for (int i = 0; i < 9; ++i) require_finite(A(i), who, what);
 }
 // <<Give a frame an identity>>
-#line 514 "lit/mechanics.nw"
+#line 515 "lit/mechanics.nw"
 template <class T> class Frame {
 public:
     Frame() : id_(std::make_shared<Identity>()) {}
@@ -116,7 +117,7 @@ private:
     std::shared_ptr<Identity> id_;
 };
 // <<Give a joint variable an identity and a kind>>
-#line 531 "lit/mechanics.nw"
+#line 532 "lit/mechanics.nw"
 enum class VariableKind { angular, linear };
 
 template <class T> class JointVariable {
@@ -143,7 +144,7 @@ template <class T> struct LinearVariable : JointVariable<T> {
     explicit LinearVariable(std::string name) : LinearVariable() { this->named(std::move(name)); }
 };
 // <<Define the states of frames and coordinates>>
-#line 574 "lit/mechanics.nw"
+#line 575 "lit/mechanics.nw"
 template <class T> struct FrameState {
     Matrix3<T> R = identity3<T>();                                    // frame -> K0 coordinates
     Vector3<T> r = zero3<T>();                                        // origin, in K0
@@ -158,7 +159,7 @@ template <class T> struct CoordinateState {
     Matrix3<T> rot = identity3<T>();                                  // Rot(u, q), general axis only
 };
 // <<Define the workspace of an evaluation>>
-#line 596 "lit/mechanics.nw"
+#line 597 "lit/mechanics.nw"
 struct Layout {                                  // where each frame and coordinate lives
     std::unordered_map<const void*, int> frame, coordinate;
     std::size_t frames = 0, coordinates = 0;
@@ -187,7 +188,7 @@ private:
     std::vector<CoordinateState<T>> coordinates_;
 };
 // <<Declare the three passes of an element>>
-#line 643 "lit/mechanics.nw"
+#line 644 "lit/mechanics.nw"
 template <class T> struct Pass {
     bool applied_forces;    // gravity and force laws act (false: unit-acceleration pass)
     const T* time;
@@ -209,7 +210,7 @@ public:
     std::string label;                                          // the user's name, may be empty
 };
 // <<Describe an element by its place in the chain>>
-#line 666 "lit/mechanics.nw"
+#line 667 "lit/mechanics.nw"
 template <class T>
 std::string describe_element(const Element<T>& e, std::size_t index) {
     std::string s = "element " + std::to_string(index + 1) + " of the map chain (" + e.kind();
@@ -223,7 +224,7 @@ concept ElementHandle = requires(const H& h) {
     { h.element() } -> std::convertible_to<std::shared_ptr<Element<T>>>;
 };
 // <<Declare the joint element>>
-#line 689 "lit/mechanics.nw"
+#line 690 "lit/mechanics.nw"
 template <class T> class JointElement final : public Element<T> {
 public:
     JointElement(Frame<T> in, Frame<T> out, JointVariable<T> var, std::optional<Axis> named,
@@ -231,13 +232,13 @@ public:
         : in_(std::move(in)), out_(std::move(out)), var_(std::move(var)), named_(named), u_(std::move(u)) {
         
 // <<Check that the joint axis is a unit vector>>
-#line 733 "lit/mechanics.nw"
+#line 734 "lit/mechanics.nw"
 require_finite(u_, "verimob::ElementaryJoint (" + kind() + ")", "axis");
 const T e = dot(u_, u_) - 1.0;
 if (!certainly_positive(T(1e-12) - e) || !certainly_positive(T(1e-12) + e))
     throw MechanicsError("verimob::ElementaryJoint (" + kind() + "): the axis must be a unit vector; |u|^2 = " +
                          describe_value(T(dot(u_, u_))));
-#line 695 "lit/mechanics.nw"
+#line 696 "lit/mechanics.nw"
     }
     std::string kind() const override {
         return std::string(revolute() ? "revolute" : "prismatic") + " joint about " +
@@ -264,7 +265,7 @@ private:
     bool revolute() const { return var_.kind() == VariableKind::angular; }
     
 // <<Rotate vectors by the joint rotation>>
-#line 770 "lit/mechanics.nw"
+#line 771 "lit/mechanics.nw"
 Vector3<T> rotate(const CoordinateState<T>& q, const Vector3<T>& v, bool transposed) const {
     if (!named_) return transposed ? mul_transposed(q.rot, v) : mul(q.rot, v);
     const int i = (axis_index(*named_) + 1) % 3, j = (axis_index(*named_) + 2) % 3;
@@ -283,14 +284,14 @@ Vector3<T> along(const Vector3<T>& v, const T& amount) const {     // v + u * am
 T component(const Vector3<T>& v) const {                          // u . v
     return named_ ? v(axis_index(*named_)) : dot(u_, v);
 }
-#line 720 "lit/mechanics.nw"
+#line 721 "lit/mechanics.nw"
     Frame<T> in_, out_;
     JointVariable<T> var_;
     std::optional<Axis> named_;
     Vector3<T> u_;
 };
 // <<Wrap the joint element in the user's handle>>
-#line 744 "lit/mechanics.nw"
+#line 745 "lit/mechanics.nw"
 template <class T> class ElementaryJoint {
 public:
     ElementaryJoint(Frame<T> in, Frame<T> out, JointVariable<T> var, Axis axis)
@@ -305,7 +306,7 @@ private:
     std::shared_ptr<JointElement<T>> e_;
 };
 // <<Transmit the position through a joint>>
-#line 795 "lit/mechanics.nw"
+#line 796 "lit/mechanics.nw"
 template <class T>
 void JointElement<T>::position_step(const FrameState<T>& in, FrameState<T>& out, CoordinateState<T>& c) const {
     if (!revolute()) {
@@ -318,14 +319,14 @@ void JointElement<T>::position_step(const FrameState<T>& in, FrameState<T>& out,
     if (!named_) {
         
 // <<Form the rotation about a general axis by Rodrigues' formula>>
-#line 816 "lit/mechanics.nw"
+#line 817 "lit/mechanics.nw"
 const T one_c = 1.0 - c.cos_q;
 for (int a = 0; a < 3; ++a)
     for (int b = 0; b < 3; ++b) c.rot(a, b) = one_c * u_(a) * u_(b) + (a == b ? c.cos_q : T(0.0));
 c.rot(1, 2) -= c.sin_q * u_(0); c.rot(2, 1) += c.sin_q * u_(0);
 c.rot(2, 0) -= c.sin_q * u_(1); c.rot(0, 2) += c.sin_q * u_(1);
 c.rot(0, 1) -= c.sin_q * u_(2); c.rot(1, 0) += c.sin_q * u_(2);
-#line 806 "lit/mechanics.nw"
+#line 807 "lit/mechanics.nw"
         out.R = mul(in.R, c.rot);
     } else {
         out.R = in.R;
@@ -334,7 +335,7 @@ c.rot(0, 1) -= c.sin_q * u_(2); c.rot(1, 0) += c.sin_q * u_(2);
     out.r = in.r;
 }
 // <<Transmit the motion through a joint>>
-#line 830 "lit/mechanics.nw"
+#line 831 "lit/mechanics.nw"
 template <class T>
 void JointElement<T>::motion_step(const FrameState<T>& in, FrameState<T>& out, const CoordinateState<T>& c) const {
     const Vector3<T> Uqd = along(zero3<T>(), c.qd);
@@ -354,7 +355,7 @@ void JointElement<T>::motion_step(const FrameState<T>& in, FrameState<T>& out, c
     }
 }
 // <<Transmit the force back through a joint>>
-#line 857 "lit/mechanics.nw"
+#line 858 "lit/mechanics.nw"
 template <class T>
 void JointElement<T>::force_step(FrameState<T>& in, const FrameState<T>& out, CoordinateState<T>& c) const {
     if (revolute()) {
@@ -369,14 +370,14 @@ void JointElement<T>::force_step(FrameState<T>& in, const FrameState<T>& out, Co
     }
 }
 // <<Declare the link element and its position pass>>
-#line 879 "lit/mechanics.nw"
+#line 880 "lit/mechanics.nw"
 template <class T> class LinkElement final : public Element<T> {
 public:
     LinkElement(Frame<T> in, Frame<T> out, Vector3<T> l, std::optional<Matrix3<T>> rot)
         : in_(std::move(in)), out_(std::move(out)), l_(std::move(l)), rot_(std::move(rot)) {
         
 // <<Check the offset and the rotation of a link>>
-#line 910 "lit/mechanics.nw"
+#line 911 "lit/mechanics.nw"
 require_finite(l_, "verimob::RigidLink", "offset");
 if (rot_) {                                     // columns orthonormal to 1e-12
     require_finite(*rot_, "verimob::RigidLink", "rotation");
@@ -389,7 +390,7 @@ if (rot_) {                                     // columns orthonormal to 1e-12
                                      " deviates by " + describe_value(e) + ")");
         }
 }
-#line 884 "lit/mechanics.nw"
+#line 885 "lit/mechanics.nw"
     }
     std::string kind() const override { return rot_ ? "rigid link with rotation" : "rigid link"; }
     std::vector<Frame<T>> inputs() const override { return {in_}; }
@@ -409,7 +410,7 @@ if (rot_) {                                     // columns orthonormal to 1e-12
     }
     
 // <<Transmit the motion and the force through a rigid link>>
-#line 943 "lit/mechanics.nw"
+#line 944 "lit/mechanics.nw"
 void motion_step(const FrameState<T>& in, FrameState<T>& out) const {
     const Vector3<T> w_l = cross(in.omega, l_);
     const Vector3<T> v = add3(in.v, w_l), a = add3(in.a, add3(cross(in.alpha, l_), cross(in.omega, w_l)));
@@ -425,14 +426,14 @@ void force_step(FrameState<T>& in, const FrameState<T>& out) const {
     in.f = add3(in.f, f);
     in.tau = add3(in.tau, add3(rot_ ? mul(*rot_, out.tau) : out.tau, cross(l_, f)));
 }
-#line 902 "lit/mechanics.nw"
+#line 903 "lit/mechanics.nw"
 private:
     Frame<T> in_, out_;
     Vector3<T> l_;         // offset in input coordinates
     std::optional<Matrix3<T>> rot_;
 };
 // <<Wrap the link element in the user's handle>>
-#line 925 "lit/mechanics.nw"
+#line 926 "lit/mechanics.nw"
 template <class T> class RigidLink {
 public:
     RigidLink(Frame<T> in, Frame<T> out, Vector3<T> l)
@@ -445,7 +446,7 @@ private:
     std::shared_ptr<LinkElement<T>> e_;
 };
 // <<Name a joint axis or give it as a vector>>
-#line 1049 "lit/mechanics.nw"
+#line 1050 "lit/mechanics.nw"
 template <class T> struct JointAxis {
     JointAxis(Axis a) : named(a), u(unit3<T>(a)) {}          // implicit: xAxis or a vector may be written
     JointAxis(Vector3<T> v) : u(std::move(v)) {}
@@ -457,7 +458,7 @@ template <class T> struct JointAxis {
     Vector3<T> u;
 };
 // <<Declare the joint made of elementary steps>>
-#line 1070 "lit/mechanics.nw"
+#line 1071 "lit/mechanics.nw"
 template <class T> class StepJointElement final : public Element<T> {
 public:
     struct Step {                                           // a revolute step, or else a constant offset
@@ -478,16 +479,16 @@ public:
     std::vector<JointVariable<T>> variables_driven() const override { return vars_; }
     
 // <<Name the frames in between and the unnamed variables after the joint>>
-#line 1136 "lit/mechanics.nw"
+#line 1137 "lit/mechanics.nw"
 void name_parts(const std::string& name) {
     for (std::size_t k = 0; k < inner_.size(); ++k) inner_[k].named(name + ".K" + std::to_string(k + 1));
     for (std::size_t k = 0; k < vars_.size(); ++k)
         if (vars_[k].name().empty()) vars_[k].named(name + ".q" + std::to_string(k + 1));
 }
-#line 1089 "lit/mechanics.nw"
+#line 1090 "lit/mechanics.nw"
     
 // <<Run the steps of a joint forward and back>>
-#line 1104 "lit/mechanics.nw"
+#line 1105 "lit/mechanics.nw"
 void position(Workspace<T>& ws, const Slots& s) const override {
     for (std::size_t k = 0, j = 0; k < steps_.size(); ++k) {
         const FrameState<T>& in = ws.frame(s.frames[k]);
@@ -512,7 +513,7 @@ void force(Workspace<T>& ws, const Slots& s, const Pass<T>&) const override {
         else steps_[k].link->force_step(in, out);
     }
 }
-#line 1090 "lit/mechanics.nw"
+#line 1091 "lit/mechanics.nw"
 private:
     std::string kind_;
     Frame<T> in_, out_;
@@ -521,7 +522,7 @@ private:
     std::vector<Step> steps_;
 };
 // <<Wrap the spherical joint in the user's handle>>
-#line 1149 "lit/mechanics.nw"
+#line 1150 "lit/mechanics.nw"
 template <class T> class SphericalJoint {
 public:
     SphericalJoint(Frame<T> in, Frame<T> out, AngularVariable<T> a, AngularVariable<T> b, AngularVariable<T> c,
@@ -530,14 +531,14 @@ public:
                                  axis_name(second) + ", " + axis_name(third) + ")";
         
 // <<Check the angles and the axes of a spherical joint>>
-#line 1173 "lit/mechanics.nw"
+#line 1174 "lit/mechanics.nw"
 if (a.id() == b.id() || b.id() == c.id() || a.id() == c.id())
     throw MechanicsError("verimob::SphericalJoint (" + kind + "): its three angles must be three different "
                          "variables, got " + a.describe() + ", " + b.describe() + ", " + c.describe());
 if (first == second || second == third)
     throw MechanicsError("verimob::SphericalJoint (" + kind + "): successive axes must differ; two turns "
                          "about one axis are one turn");
-#line 1156 "lit/mechanics.nw"
+#line 1157 "lit/mechanics.nw"
         const Frame<T> K1, K2;
         const JointAxis<T> e1(first), e2(second), e3(third);
         e_ = std::make_shared<StepJointElement<T>>(
@@ -553,7 +554,7 @@ private:
     std::shared_ptr<StepJointElement<T>> e_;
 };
 // <<Wrap the double-revolute joint in the user's handle>>
-#line 1186 "lit/mechanics.nw"
+#line 1187 "lit/mechanics.nw"
 template <class T> class DoubleRevoluteJoint {
 public:
     DoubleRevoluteJoint(Frame<T> in, Frame<T> out, AngularVariable<T> q1, JointAxis<T> u1, AngularVariable<T> q2,
@@ -572,7 +573,7 @@ private:
     std::shared_ptr<StepJointElement<T>> e_;
 };
 // <<Build the steps of a double-revolute joint>>
-#line 1206 "lit/mechanics.nw"
+#line 1207 "lit/mechanics.nw"
 template <class T>
 std::shared_ptr<StepJointElement<T>> DoubleRevoluteJoint<T>::make(Frame<T> in, Frame<T> out,
         const AngularVariable<T>& q1, const JointAxis<T>& u1, const AngularVariable<T>& q2, const JointAxis<T>& u2,
@@ -580,7 +581,7 @@ std::shared_ptr<StepJointElement<T>> DoubleRevoluteJoint<T>::make(Frame<T> in, F
     const std::string who = "verimob::DoubleRevoluteJoint (about " + u1.describe() + " and " + u2.describe() + ")";
     
 // <<Check the variables and the axes of a double-revolute joint>>
-#line 1232 "lit/mechanics.nw"
+#line 1233 "lit/mechanics.nw"
 if (q1.id() == q2.id())
     throw MechanicsError(who + ": its two angles must be two different variables, got " + q1.describe() + " twice");
 const auto revolute = [&](const JointAxis<T>& u, const Frame<T>& from, const Frame<T>& to,
@@ -597,7 +598,7 @@ if (!offset) {
         throw MechanicsError(who + ": without an offset the two axes must not be parallel; the two turns "
                              "would add up to one");
 }
-#line 1212 "lit/mechanics.nw"
+#line 1213 "lit/mechanics.nw"
     using Step = typename StepJointElement<T>::Step;
     const Frame<T> A, B;
     std::vector<Frame<T>> inner{A};
@@ -612,7 +613,7 @@ if (!offset) {
     return std::make_shared<StepJointElement<T>>(kind, in, out, inner, std::vector<JointVariable<T>>{q1, q2}, steps);
 }
 // <<Find a principal minor that is certainly negative>>
-#line 1302 "lit/mechanics.nw"
+#line 1303 "lit/mechanics.nw"
 // The name and value of a principal minor of A that is certainly negative, if any.
 template <class T> std::optional<std::string> negative_principal_minor(const Matrix3<T>& A) {
     auto minor2 = [&](int i, int j) { return A(i, i) * A(j, j) - A(i, j) * A(j, i); };
@@ -626,7 +627,7 @@ template <class T> std::optional<std::string> negative_principal_minor(const Mat
     return std::nullopt;
 }
 // <<Declare the mass body>>
-#line 1259 "lit/mechanics.nw"
+#line 1260 "lit/mechanics.nw"
 template <class T> class MassBody final : public Element<T> {
 public:
     MassBody(Frame<T> K, T m, Vector3<T> c, std::optional<Matrix3<T>> I)
@@ -634,12 +635,12 @@ public:
         const std::string who = "verimob::MassElement (" + kind() + " at " + K_.describe() + ")";
         
 // <<Check the mass and the centre of mass>>
-#line 1280 "lit/mechanics.nw"
+#line 1281 "lit/mechanics.nw"
 require_finite(m_, who, "mass");
 if (!certainly_positive(m_))
     throw MechanicsError(who + ": the mass must be certainly positive, got m = " + describe_value(m_));
 require_finite(c_, who, "centre of mass");
-#line 1265 "lit/mechanics.nw"
+#line 1266 "lit/mechanics.nw"
         if (I_) check_inertia(*I_, who);
     }
     std::string kind() const override { return I_ ? "rigid body" : "point mass"; }
@@ -653,7 +654,7 @@ private:
     std::optional<Matrix3<T>> I_;
 };
 // <<Wrap the mass body in the user's handle>>
-#line 1359 "lit/mechanics.nw"
+#line 1360 "lit/mechanics.nw"
 template <class T> class MassElement {
 public:
     MassElement(Frame<T> K, T m) : MassElement(std::move(K), std::move(m), zero3<T>()) {}
@@ -667,7 +668,7 @@ private:
     std::shared_ptr<MassBody<T>> e_;
 };
 // <<Check that a tensor is an inertia tensor>>
-#line 1317 "lit/mechanics.nw"
+#line 1318 "lit/mechanics.nw"
 template <class T> void MassBody<T>::check_inertia(const Matrix3<T>& J, const std::string& who) {
     require_finite(J, who, "inertia tensor");
     T scale(1.0);                                        // 1 + |J|_F^2: non-negative in every arithmetic
@@ -690,7 +691,7 @@ template <class T> void MassBody<T>::check_inertia(const Matrix3<T>& J, const st
                                    "(I_j + I_k >= I_i; principal minor " + *bad + " of tr(I)/2 E - I)");
 }
 // <<Add the inertia force of a mass element>>
-#line 1348 "lit/mechanics.nw"
+#line 1349 "lit/mechanics.nw"
 template <class T> void MassBody<T>::force(Workspace<T>& ws, const Slots& s, const Pass<T>&) const {
     FrameState<T>& K = ws.frame(s.frames[0]);
     const Vector3<T> w_c = cross(K.omega, c_);
@@ -700,7 +701,7 @@ template <class T> void MassBody<T>::force(Workspace<T>& ws, const Slots& s, con
     if (I_) K.tau = sub3(K.tau, add3(mul(*I_, K.alpha), cross(K.omega, mul(*I_, K.omega))));
 }
 // <<Declare the spring--damper element>>
-#line 1385 "lit/mechanics.nw"
+#line 1386 "lit/mechanics.nw"
 template <class T> class SpringDamperElement final : public Element<T> {
 public:
     SpringDamperElement(Frame<T> A, Frame<T> B, T k, T l0, T d)
@@ -715,7 +716,7 @@ public:
         if (!pass.applied_forces) return;
         
 // <<Pull the two frames together along their line>>
-#line 1406 "lit/mechanics.nw"
+#line 1407 "lit/mechanics.nw"
 FrameState<T>& A = ws.frame(s.frames[0]);
 FrameState<T>& B = ws.frame(s.frames[1]);
 const Vector3<T> dr = sub3(B.r, A.r);
@@ -728,14 +729,14 @@ const Vector3<T> dv = sub3(mul(B.R, B.v), mul(A.R, A.v));
 const Vector3<T> pull = scale3(e, T(k_ * (l - l0_) + d_ * dot(e, dv)));    // on A, in K0
 A.f = add3(A.f, mul_transposed(A.R, pull));
 B.f = sub3(B.f, mul_transposed(B.R, pull));
-#line 1398 "lit/mechanics.nw"
+#line 1399 "lit/mechanics.nw"
     }
 private:
     Frame<T> A_, B_;
     T k_, l0_, d_;
 };
 // <<Wrap the spring--damper element in the user's handle>>
-#line 1421 "lit/mechanics.nw"
+#line 1422 "lit/mechanics.nw"
 template <class T> class SpringDamper {
 public:
     SpringDamper(Frame<T> A, Frame<T> B, T stiffness, T rest_length, T damping)
@@ -747,7 +748,7 @@ private:
     std::shared_ptr<SpringDamperElement<T>> e_;
 };
 // <<Declare the joint force element and its handle>>
-#line 1441 "lit/mechanics.nw"
+#line 1442 "lit/mechanics.nw"
 template <class T> class JointForceElement final : public Element<T> {
 public:
     using Law = std::function<T(const T& q, const T& qd, const T& t)>;
@@ -775,7 +776,7 @@ private:
     std::shared_ptr<JointForceElement<T>> e_;
 };
 // <<Declare the point force element>>
-#line 1497 "lit/mechanics.nw"
+#line 1498 "lit/mechanics.nw"
 template <class T> class PointForceElement final : public Element<T> {
 public:
     PointForceElement(Frame<T> K, Vector3<T> force, std::optional<Vector3<T>> moment)
@@ -798,7 +799,7 @@ private:
     std::optional<Vector3<T>> N_;       // in K0 coordinates
 };
 // <<Wrap the point force element in the user's handle>>
-#line 1521 "lit/mechanics.nw"
+#line 1522 "lit/mechanics.nw"
 template <class T> class PointForce {
 public:
     PointForce(Frame<T> K, Vector3<T> force_in_K0)
@@ -812,7 +813,7 @@ private:
     std::shared_ptr<PointForceElement<T>> e_;
 };
 // <<Define the map chain and the variable list>>
-#line 1542 "lit/mechanics.nw"
+#line 1543 "lit/mechanics.nw"
 template <class T> class MapChain {
 public:
     template <ElementHandle<T> H> MapChain& operator<<(const H& h) {
@@ -840,7 +841,7 @@ private:
     std::vector<JointVariable<T>> vars_;
 };
 // <<Define the mechanical system>>
-#line 1582 "lit/mechanics.nw"
+#line 1583 "lit/mechanics.nw"
 template <class T> class MechanicalSystem {
 public:
     MechanicalSystem(VariableList<T> q, MapChain<T> chain, Frame<T> base, Axis up,
@@ -860,7 +861,7 @@ public:
     }
     
 // <<Declare the evaluations of a mechanical system>>
-#line 1623 "lit/mechanics.nw"
+#line 1624 "lit/mechanics.nw"
 void equations(Workspace<T>& ws, const VectorX<T>& q, const VectorX<T>& qd, const T& t, MatrixX<T>& M,
                VectorX<T>& Q) const;
 void equations(const VectorX<T>& q, const VectorX<T>& qd, const T& t, MatrixX<T>& M, VectorX<T>& Q) const {
@@ -874,7 +875,7 @@ VectorX<T> inverse_dynamics(Workspace<T>& ws, const VectorX<T>& q, const VectorX
 VectorX<T> accelerations(const VectorX<T>& q, const VectorX<T>& qd, const T& t) const;
 VectorX<T> rhs(const VectorX<T>& x, const T& t) const;
 Workspace<T> kinematics(const VectorX<T>& q, const VectorX<T>& qd, const VectorX<T>& qdd) const;
-#line 1600 "lit/mechanics.nw"
+#line 1601 "lit/mechanics.nw"
 private:
     void validate();
     void check_state(const VectorX<T>& q, const VectorX<T>& qd, const T& t) const;
@@ -891,7 +892,7 @@ private:
     std::vector<Frame<T>> frames_;      // every frame, base first, in the order of their slots
 };
 // <<Check the model of a mechanical system>>
-#line 1649 "lit/mechanics.nw"
+#line 1650 "lit/mechanics.nw"
 template <class T> void MechanicalSystem<T>::validate() {
     const auto& els = chain_.elements();
     std::unordered_map<const void*, std::size_t> frame_driver, var_driver, solved_by;   // id -> element index
@@ -905,7 +906,7 @@ template <class T> void MechanicalSystem<T>::validate() {
         Slots slots;
         
 // <<Check the inputs of element i>>
-#line 1672 "lit/mechanics.nw"
+#line 1673 "lit/mechanics.nw"
 for (const Frame<T>& f : els[i]->inputs()) {
     if (!frame_driver.count(f.id()))
         throw MechanicsError(who(i) + ": its input, " + f.describe() +
@@ -917,10 +918,10 @@ for (const JointVariable<T>& v : els[i]->variables_read()) {
         throw MechanicsError(who(i) + ": its " + v.describe() + " is driven by no joint upstream");
     slots.coordinates.push_back(layout->coordinate.at(v.id()));
 }
-#line 1661 "lit/mechanics.nw"
+#line 1662 "lit/mechanics.nw"
         
 // <<Check the outputs of element i>>
-#line 1686 "lit/mechanics.nw"
+#line 1687 "lit/mechanics.nw"
 for (const Frame<T>& f : els[i]->outputs()) {
     const auto it = frame_driver.find(f.id());
     if (it != frame_driver.end())
@@ -948,12 +949,12 @@ for (const JointVariable<T>& v : driven) {
     layout->coordinate[v.id()] = slot;
     slots.coordinates.push_back(slot);
 }
-#line 1662 "lit/mechanics.nw"
+#line 1663 "lit/mechanics.nw"
         slots_.push_back(std::move(slots));
     }
     
 // <<Check the variable list against the driven variables>>
-#line 1719 "lit/mechanics.nw"
+#line 1720 "lit/mechanics.nw"
 if (q_.size() == 0) throw MechanicsError("verimob::MechanicalSystem: the variable list is empty");
 std::unordered_map<const void*, std::size_t> listed;
 for (std::size_t k = 0; k < q_.size(); ++k) {
@@ -975,13 +976,13 @@ for (std::size_t i = 0; i < els.size(); ++i)              // in chain order, nam
         if (!listed.count(v.id()) && !solved_by.count(v.id()))
             throw MechanicsError("verimob::MechanicalSystem: " + describe_element(*els[i], i) + " drives " +
                                  v.describe() + ", which the variable list does not name");
-#line 1665 "lit/mechanics.nw"
+#line 1666 "lit/mechanics.nw"
     layout->frames = layout->frame.size();
     layout->coordinates = layout->coordinate.size();
     layout_ = std::move(layout);
 }
 // <<Set the coordinates and run the position pass>>
-#line 1748 "lit/mechanics.nw"
+#line 1749 "lit/mechanics.nw"
 template <class T> void MechanicalSystem<T>::set_positions(Workspace<T>& ws, const VectorX<T>& q) const {
     for (std::size_t k = 0; k < listed_.size(); ++k) ws.coordinate(listed_[k]).q = q(static_cast<Eigen::Index>(k));
     FrameState<T>& K0 = ws.frame(0);
@@ -991,7 +992,7 @@ template <class T> void MechanicalSystem<T>::set_positions(Workspace<T>& ws, con
     for (std::size_t i = 0; i < els.size(); ++i) els[i]->position(ws, slots_[i]);
 }
 // <<Run one motion pass and one force pass>>
-#line 1759 "lit/mechanics.nw"
+#line 1760 "lit/mechanics.nw"
 template <class T>
 void MechanicalSystem<T>::run_pass(Workspace<T>& ws, const VectorX<T>& qd, const VectorX<T>& qdd, bool dynamic,
                                    const T& t) const {
@@ -1012,7 +1013,7 @@ void MechanicalSystem<T>::run_pass(Workspace<T>& ws, const VectorX<T>& qd, const
     for (std::size_t i = els.size(); i-- > 0;) els[i]->force(ws, slots_[i], pass);
 }
 // <<Assemble the mass matrix and the generalised forces>>
-#line 1786 "lit/mechanics.nw"
+#line 1787 "lit/mechanics.nw"
 template <class T>
 void MechanicalSystem<T>::equations(Workspace<T>& ws, const VectorX<T>& q, const VectorX<T>& qd, const T& t,
                                     MatrixX<T>& M, VectorX<T>& Q) const {
@@ -1032,7 +1033,7 @@ void MechanicalSystem<T>::equations(Workspace<T>& ws, const VectorX<T>& q, const
     }
 }
 // <<Check the state of an evaluation>>
-#line 1807 "lit/mechanics.nw"
+#line 1808 "lit/mechanics.nw"
 template <class T>
 void MechanicalSystem<T>::check_state(const VectorX<T>& q, const VectorX<T>& qd, const T& t) const {
     const int n = dof();
@@ -1050,7 +1051,7 @@ void MechanicalSystem<T>::check_state(const VectorX<T>& q, const VectorX<T>& qd,
         throw MechanicsError("verimob::MechanicalSystem: the time is not finite: " + describe_value(t));
 }
 // <<Evaluate the mass matrix, the forces and the accelerations alone>>
-#line 1836 "lit/mechanics.nw"
+#line 1837 "lit/mechanics.nw"
 template <class T> MatrixX<T> MechanicalSystem<T>::mass_matrix(const VectorX<T>& q) const {
     MatrixX<T> M; VectorX<T> Q;
     VectorX<T> qd(q.size());
@@ -1095,7 +1096,7 @@ VectorX<T> MechanicalSystem<T>::accelerations(const VectorX<T>& q, const VectorX
     }
 }
 // <<Evaluate the state-space right-hand side>>
-#line 1882 "lit/mechanics.nw"
+#line 1883 "lit/mechanics.nw"
 template <class T> VectorX<T> MechanicalSystem<T>::rhs(const VectorX<T>& x, const T& t) const {
     const int n = dof();
     if (x.size() != 2 * n)
@@ -1109,7 +1110,7 @@ template <class T> VectorX<T> MechanicalSystem<T>::rhs(const VectorX<T>& x, cons
     return xd;
 }
 // <<Run the kinematic passes alone>>
-#line 1902 "lit/mechanics.nw"
+#line 1903 "lit/mechanics.nw"
 template <class T>
 Workspace<T> MechanicalSystem<T>::kinematics(const VectorX<T>& q, const VectorX<T>& qd,
                                              const VectorX<T>& qdd) const {
@@ -1120,7 +1121,7 @@ Workspace<T> MechanicalSystem<T>::kinematics(const VectorX<T>& q, const VectorX<
     return ws;
 }
 // <<Cache one model per arithmetic>>
-#line 1926 "lit/mechanics.nw"
+#line 1940 "lit/mechanics.nw"
 class ModelCache {
 public:
     template <class M, class P> const M& get(const P& params) {
@@ -1134,17 +1135,22 @@ private:
     std::unordered_map<std::type_index, std::shared_ptr<const void>> models_;
 };
 // <<Define the model family>>
-#line 1948 "lit/mechanics.nw"
+#line 1962 "lit/mechanics.nw"
 template <template <class> class Model, class Params> class ModelFamily {
 public:
-    explicit ModelFamily(Params p = Params{}) : params_(std::move(p)), cache_(std::make_shared<ModelCache>()) {}
+    explicit ModelFamily(Params p = Params{}, Evaluation e = Evaluation::traced)
+        : params_(std::move(p)), cache_(std::make_shared<ModelCache>()),
+          trace_(std::make_shared<FamilyTrace>(e == Evaluation::traced && traceable_model<Model>)) {}
     const Params& params() const { return params_; }
     template <class U> const Model<U>& model() const { return cache_->template get<Model<U>>(params_); }
     int dof() const { return model<double>().system.dof(); }
     int dim() const { return 2 * dof(); }
     template <class U> VectorX<U> operator()(const VectorX<U>& x, const U& t) const {
+        if (std::optional<VectorX<U>> y = trace_->template evaluate<Model>(params_, x, t)) return std::move(*y);
         return model<U>().system.rhs(x, t);
     }
+    ModelFamily untraced() const { return ModelFamily(params_, Evaluation::untraced); }
+    const FamilyTrace& trace() const noexcept { return *trace_; }
     template <class U> MatrixX<U> mass_matrix(const VectorX<U>& q) const {
         return model<U>().system.mass_matrix(q);
     }
@@ -1161,9 +1167,10 @@ public:
 private:
     Params params_;
     std::shared_ptr<ModelCache> cache_;
+    std::shared_ptr<FamilyTrace> trace_;
 };
 // <<Enclose f over a box by the mean-value form>>
-#line 1998 "lit/mechanics.nw"
+#line 2018 "lit/mechanics.nw"
 template <class Fn> IVector mean_value_enclosure(const Fn& f, const IVector& box, const Interval& t) {
     const IVector m = mid(box).template cast<Interval>();
     const IVector fm = f(m, t);
@@ -1182,5 +1189,5 @@ template <class Fn> IVector mean_value_enclosure(const Fn& f, const IVector& box
     }
     return r;
 }
-#line 95 "lit/mechanics.nw"
+#line 96 "lit/mechanics.nw"
 }  // namespace verimob

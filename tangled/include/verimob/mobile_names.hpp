@@ -1,5 +1,5 @@
 // Tangled from lit/mechanics.nw by notangle; do not edit: edit lit/mechanics.nw and run make tangle.
-#line 102 "lit/mechanics.nw"
+#line 103 "lit/mechanics.nw"
 // verimob/mobile_names.hpp — the names of MOBILE / SMARTMOBILE (TMo...) for Verimob's elements.
 #pragma once
 #include "verimob/mechanics.hpp"
@@ -25,7 +25,7 @@ inline constexpr Axis xAxis = Axis::x;
 inline constexpr Axis yAxis = Axis::y;
 inline constexpr Axis zAxis = Axis::z;
 // <<Give MOBILE's double-precision names>>
-#line 140 "lit/mechanics.nw"
+#line 141 "lit/mechanics.nw"
 using MoReal = double;
 using MoFrame = Frame<double>;
 using MoVector = Vector3<double>;
@@ -43,5 +43,5 @@ using MoPointForce = PointForce<double>;
 using MoMapChain = MapChain<double>;
 using MoVariableList = VariableList<double>;
 using MoMechanicalSystem = MechanicalSystem<double>;
-#line 127 "lit/mechanics.nw"
+#line 128 "lit/mechanics.nw"
 }  // namespace verimob

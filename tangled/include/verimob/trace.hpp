@@ -1,15 +1,22 @@
 // Tangled from lit/trace.nw by notangle; do not edit: edit lit/trace.nw and run make tangle.
-#line 35 "lit/trace.nw"
+#line 46 "lit/trace.nw"
 // verimob/trace.hpp — the element model recorded once as a flat tape and replayed in any arithmetic.
 #pragma once
+#include <algorithm>
 #include <array>
+#include <atomic>
 #include <bit>
 #include <cstdint>
 #include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
 #include <ostream>
 #include <source_location>
 #include <string>
 #include <string_view>
+#include <tuple>
 #include <type_traits>
 #include <unordered_map>
 #include <utility>
@@ -19,10 +26,11 @@
 
 namespace verimob {
 // <<Name the operations of a trace>>
-#line 155 "lit/trace.nw"
+#line 182 "lit/trace.nw"
 enum class TraceOp : unsigned char {
     input, constant, add, sub, mul, div, neg, sqr, sqrt, exp, log, sin, cos, sin_cos, cos_of_pair,
-    tan, atan, asin, acos, pow_int, pow, guard_positive, guard_finite, solve, solve_part
+    tan, atan, asin, acos, pow_int, pow, guard_positive, guard_finite, solve, solve_part,
+    solve_for_intervals, meet
 };
 inline bool is_binary(TraceOp op) {
     return op == TraceOp::add || op == TraceOp::sub || op == TraceOp::mul || op == TraceOp::div ||
@@ -34,7 +42,7 @@ struct TraceNode {
     int k = 0;               // input index, constant index, integer exponent or guard index
 };
 // <<Name the operations of a trace>>
-#line 181 "lit/trace.nw"
+#line 209 "lit/trace.nw"
 struct TraceConstant {
     Interval enclosure;      // encloses the real constant: for enclosure replays
     double value;            // what the floating-point model computes: for the other replays
@@ -50,7 +58,7 @@ struct TraceGuard {
     std::string where;       // the question, and where the library asked it
 };
 // <<Declare the errors of a trace>>
-#line 198 "lit/trace.nw"
+#line 226 "lit/trace.nw"
 class TraceError : public std::logic_error {              // misuse: the trace cannot be made or replayed
 public:
     using std::logic_error::logic_error;
@@ -60,7 +68,13 @@ public:
     using std::domain_error::domain_error;
 };
 // <<Apply one operation of a trace in an arithmetic>>
-#line 215 "lit/trace.nw"
+#line 243 "lit/trace.nw"
+inline Interval meet_enclosures(const Interval& a, const Interval& b) {
+    const std::optional<Interval> m = intersect(a, b);
+    if (!m) throw TraceError("verimob::Trace: two enclosures of one value are disjoint: " + describe_value(a) +
+                             " and " + describe_value(b) + " (an enclosure is not one)");
+    return *m;
+}
 template <class U> U trace_apply(TraceOp op, const U& a, const U& b, int k) {
     switch (op) {
     case TraceOp::add: return a + b;
@@ -84,7 +98,7 @@ template <class U> U trace_apply(TraceOp op, const U& a, const U& b, int k) {
     }
 }
 // <<Define the recording scalar>>
-#line 249 "lit/trace.nw"
+#line 283 "lit/trace.nw"
 class TraceRecorder;
 class Traced;
 Traced trace_record(TraceOp op, const Traced& a, const Traced& b, int k = 0);
@@ -101,7 +115,7 @@ public:
     Traced& operator/=(const Traced& b) { return *this = *this / b; }
     
 // <<Declare the operations of Traced as hidden friends>>
-#line 281 "lit/trace.nw"
+#line 315 "lit/trace.nw"
 friend Traced operator+(const Traced& a, const Traced& b) { return trace_record(TraceOp::add, a, b); }
 friend Traced operator-(const Traced& a, const Traced& b) { return trace_record(TraceOp::sub, a, b); }
 friend Traced operator*(const Traced& a, const Traced& b) { return trace_record(TraceOp::mul, a, b); }
@@ -127,31 +141,87 @@ friend bool certainly_positive(const Traced& a,
                         where.function_name() + " (" + where.file_name() + ":" +
                         std::to_string(where.line()) + ")");
 }
-#line 264 "lit/trace.nw"
+#line 298 "lit/trace.nw"
 private:
     friend class TraceRecorder;
     Traced(int id, double v) : id_(id), v_(v) {}
     int id_ = -1;
     double v_ = 0.0;
 };
-#line 57 "lit/trace.nw"
+#line 75 "lit/trace.nw"
 }  // namespace verimob
 
 namespace Eigen {
 // <<Teach Eigen the recording scalar>>
-#line 725 "lit/trace.nw"
+#line 769 "lit/trace.nw"
 template <> struct NumTraits<verimob::Traced> : verimob::NumTraitsBase<verimob::Traced, 2, 1, 1> {};
-#line 61 "lit/trace.nw"
+#line 79 "lit/trace.nw"
 }  // namespace Eigen
 
 namespace verimob {
+// <<Represent a node of the trace as a polynomial in its atoms>>
+#line 1020 "lit/trace.nw"
+struct TraceMonomial {
+    std::array<int, 4> atom{-1, -1, -1, -1};                // sorted node indices; -1 are unused places
+    int degree = 0;
+    auto operator<=>(const TraceMonomial&) const = default;
+};
+struct TraceTerm {
+    TraceMonomial m;
+    Interval c;
+};
+using TracePolynomial = std::vector<TraceTerm>;             // sorted by monomial, no zero coefficient
+constexpr int trace_polynomial_terms = 24, trace_polynomial_degree = 4;
+inline bool single_use(const TracePolynomial& p) {          // no atom in two terms
+    std::vector<int> seen;
+    for (const TraceTerm& t : p)
+        for (int j = 0; j < t.m.degree; ++j) {
+            const int a = t.m.atom[static_cast<std::size_t>(j)];
+            if (j > 0 && a == t.m.atom[static_cast<std::size_t>(j - 1)]) continue;   // a square: one use
+            if (std::find(seen.begin(), seen.end(), a) != seen.end()) return false;
+            seen.push_back(a);
+        }
+    return true;
+}
+inline bool trace_exactly(const Interval& c, double v) { return c.lower() == v && c.upper() == v; }
+inline void add_term(TracePolynomial& p, const TraceMonomial& m, const Interval& c) {
+    const auto at = std::lower_bound(p.begin(), p.end(), m, [](const TraceTerm& t, const TraceMonomial& k) { return t.m < k; });
+    if (at != p.end() && at->m == m) {
+        at->c = at->c + c;
+        if (trace_exactly(at->c, 0.0)) p.erase(at);
+    } else if (!trace_exactly(c, 0.0)) {
+        p.insert(at, {m, c});
+    }
+}
+// <<Represent a node of the trace as a polynomial in its atoms>>
+#line 1059 "lit/trace.nw"
+inline std::optional<TraceMonomial> times(const TraceMonomial& a, const TraceMonomial& b) {
+    if (a.degree + b.degree > trace_polynomial_degree) return std::nullopt;
+    TraceMonomial m;
+    std::merge(a.atom.begin(), a.atom.begin() + a.degree, b.atom.begin(), b.atom.begin() + b.degree, m.atom.begin());
+    m.degree = a.degree + b.degree;
+    return m;
+}
+inline std::optional<TracePolynomial> times(const TracePolynomial& a, const TracePolynomial& b) {
+    TracePolynomial p;
+    for (const TraceTerm& x : a)
+        for (const TraceTerm& y : b) {
+            const std::optional<TraceMonomial> m = times(x.m, y.m);
+            if (!m) return std::nullopt;
+            add_term(p, *m, x.c * y.c);
+            if (static_cast<int>(p.size()) > trace_polynomial_terms) return std::nullopt;
+        }
+    return p;
+}
 // <<Define the trace>>
-#line 315 "lit/trace.nw"
+#line 349 "lit/trace.nw"
 struct TraceStatistics {
     long operations = 0;      // operations the model executed while recording (inputs and literals too)
     int recorded = 0;         // nodes on the tape before dead ones were dropped
     int nodes = 0;            // nodes of the finished trace
     int guards = 0, constants = 0, sin_cos_pairs = 0;
+    int identities = 0;       // nodes that enclosure replays evaluate reduced by sin^2 + cos^2 = 1
+    int enclosure_nodes = 0;  // nodes of the enclosure program (0: enclosure replays use the point program)
 };
 class Trace {
 public:
@@ -159,25 +229,33 @@ public:
     int size() const noexcept { return static_cast<int>(nodes_.size()); }
     const TraceStatistics& statistics() const noexcept { return stats_; }
     const std::vector<TraceNode>& nodes() const noexcept { return nodes_; }
+    const std::vector<TraceNode>& enclosure_nodes() const noexcept { return enc_nodes_.empty() ? nodes_ : enc_nodes_; }
     const std::vector<std::string>& state_names() const noexcept { return names_; }
     void set_state_names(std::vector<std::string> names) { names_ = std::move(names); }
     template <class U> VectorX<U> operator()(const VectorX<U>& x, const U& t) const;
+    void derive_enclosure_program();          // sin^2 + cos^2 = 1 for the enclosure replays
 private:
+    int emit_polynomial(const TracePolynomial& p, const std::vector<int>& renamed,
+                        std::vector<TraceNode>& E, std::map<std::tuple<int, int, int, int>, int>& emitted);
     friend class TraceRecorder;
     template <class U> U constant_as(int k) const;
     template <class U> void check_guard(const TraceNode& n, bool answer, const U& v) const;
-    template <class U> std::size_t solve_block(int k, std::vector<U>& v, std::size_t at) const;
+    template <class U>
+    std::size_t solve_block(const std::vector<TraceBlock>& blocks, int k, std::vector<U>& v, std::size_t at) const;
     int dim_ = 0;
     std::vector<TraceNode> nodes_;
     std::vector<TraceConstant> consts_;
     std::vector<TraceGuard> guards_;
     std::vector<TraceBlock> blocks_;
     std::vector<int> outputs_;
+    std::vector<TraceNode> enc_nodes_;        // the enclosure program: empty, or the nodes reduced
+    std::vector<TraceBlock> enc_blocks_;
+    std::vector<int> enc_outputs_;
     std::vector<std::string> names_;
     TraceStatistics stats_;
 };
 // <<Define the recorder>>
-#line 354 "lit/trace.nw"
+#line 398 "lit/trace.nw"
 inline thread_local TraceRecorder* active_trace_recorder = nullptr;
 class TraceRecorder {
 public:
@@ -204,7 +282,7 @@ public:
 private:
     
 // <<Declare the tables of the recorder>>
-#line 407 "lit/trace.nw"
+#line 451 "lit/trace.nw"
 struct Key {
     std::uint64_t a, b;
     bool operator==(const Key&) const = default;
@@ -221,7 +299,7 @@ static Key key_of(const TraceNode& n) {
 }
 std::unordered_map<Key, int, KeyHash> shared_;
 std::unordered_map<Key, int, KeyHash> constant_of_;       // (lower, upper) bits -> constants with them
-#line 379 "lit/trace.nw"
+#line 423 "lit/trace.nw"
     int intern(const Traced& a) { return a.id_ >= 0 ? a.id_ : constant(Interval(a.v_), a.v_).id_; }
     int append(TraceNode n, double v) {
         nodes_.push_back(n);
@@ -245,7 +323,7 @@ inline bool trace_decide(TraceOp test, const Traced& a, std::string where) {
     return TraceRecorder::active().decide(test, a, std::move(where));
 }
 // <<Define the recorder>>
-#line 426 "lit/trace.nw"
+#line 470 "lit/trace.nw"
 inline int TraceRecorder::append_shared(TraceNode n, double v) {
     if (!simplify_) return append(n, v);
     const auto [it, fresh] = shared_.try_emplace(key_of(n), 0);
@@ -281,7 +359,7 @@ inline bool TraceRecorder::is_exact(const Traced& a, double c) const {
     return k.value == c && k.enclosure.lower() == c && k.enclosure.upper() == c;
 }
 // <<Define the recorder>>
-#line 474 "lit/trace.nw"
+#line 518 "lit/trace.nw"
 inline Traced TraceRecorder::apply(TraceOp op, const Traced& a, const Traced& b, int k) {
     ++operations_;
     const bool binary = is_binary(op);
@@ -290,7 +368,7 @@ inline Traced TraceRecorder::apply(TraceOp op, const Traced& a, const Traced& b,
     if (simplify_) {
         
 // <<Fold an operation on constants>>
-#line 489 "lit/trace.nw"
+#line 533 "lit/trace.nw"
 const auto constant_index = [&](int id) {
     const TraceNode& n = nodes_[static_cast<std::size_t>(id)];
     return n.op == TraceOp::constant ? n.k : -1;
@@ -301,10 +379,10 @@ if (ca >= 0 && cb >= 0) {
     const Interval& xb = consts_[static_cast<std::size_t>(cb)].enclosure;
     return constant(trace_apply<Interval>(op, xa, xb, k), v);
 }
-#line 481 "lit/trace.nw"
+#line 525 "lit/trace.nw"
         
 // <<Drop an operation with an exact neutral or absorbing constant>>
-#line 502 "lit/trace.nw"
+#line 546 "lit/trace.nw"
 const Traced A(ia, a.v_), B(ib, b.v_);
 const auto negated = [&](int id) {                    // the operand of a negation, or -1
     const TraceNode& n = nodes_[static_cast<std::size_t>(id)];
@@ -344,13 +422,13 @@ case TraceOp::pow_int:
     break;
 default: break;
 }
-#line 482 "lit/trace.nw"
+#line 526 "lit/trace.nw"
         if ((op == TraceOp::add || op == TraceOp::mul) && ib < ia) std::swap(ia, ib);
     }
     return Traced(append_shared({op, ia, ib, k}, v), v);
 }
 // <<Define the recorder>>
-#line 550 "lit/trace.nw"
+#line 594 "lit/trace.nw"
 inline bool TraceRecorder::decide(TraceOp test, const Traced& a, std::string where) {
     const auto answer = [&](const auto& v) {
         return test == TraceOp::guard_positive ? certainly_positive(v) : is_finite_value(v);
@@ -364,7 +442,7 @@ inline bool TraceRecorder::decide(TraceOp test, const Traced& a, std::string whe
     return b;
 }
 // <<Define the recorder>>
-#line 578 "lit/trace.nw"
+#line 622 "lit/trace.nw"
 inline VectorX<Traced> TraceRecorder::solve(const MatrixX<Traced>& M, const VectorX<Traced>& b,
                                             const std::string& who, const std::string& what) {
     const int n = static_cast<int>(M.rows());
@@ -389,7 +467,7 @@ inline VectorX<Traced> solve_symmetric(const MatrixX<Traced>& M, const VectorX<T
     return TraceRecorder::active().solve(M, b, who, what);
 }
 // <<Define the recorder>>
-#line 609 "lit/trace.nw"
+#line 653 "lit/trace.nw"
 inline Trace TraceRecorder::finish(const VectorX<Traced>& y, int dim) {
     std::vector<int> out;
     for (Eigen::Index i = 0; i < y.size(); ++i) out.push_back(intern(y(i)));
@@ -397,7 +475,7 @@ inline Trace TraceRecorder::finish(const VectorX<Traced>& y, int dim) {
     std::vector<char> live(N, simplify_ ? 0 : 1);
     
 // <<Mark the nodes that the outputs and the guards need>>
-#line 630 "lit/trace.nw"
+#line 674 "lit/trace.nw"
 for (int o : out) live[static_cast<std::size_t>(o)] = 1;
 for (std::size_t i = 0; i < N; ++i)
     if (nodes_[i].op == TraceOp::guard_positive || nodes_[i].op == TraceOp::guard_finite) live[i] = 1;
@@ -415,7 +493,7 @@ for (std::size_t i = 0; i < N && simplify_; ++i) {
     if (live[i] && nodes_[i].op == TraceOp::sin) sine_of[nodes_[i].a] = static_cast<int>(i);
     if (live[i] && nodes_[i].op == TraceOp::cos) cosine_of[nodes_[i].a] = static_cast<int>(i);
 }
-#line 615 "lit/trace.nw"
+#line 659 "lit/trace.nw"
     Trace tr;
     tr.dim_ = dim;
     tr.guards_ = guards_;
@@ -423,7 +501,7 @@ for (std::size_t i = 0; i < N && simplify_; ++i) {
     tr.stats_.recorded = static_cast<int>(N);
     
 // <<Renumber the live nodes, pairing sine and cosine>>
-#line 654 "lit/trace.nw"
+#line 698 "lit/trace.nw"
 std::vector<int> renamed(N, -1);
 for (std::size_t i = 0; i < N; ++i) {
     if (!live[i] || renamed[i] >= 0) continue;
@@ -454,15 +532,234 @@ for (std::size_t i = 0; i < N; ++i) {
     renamed[i] = tr.size();
     tr.nodes_.push_back(n);
 }
-#line 621 "lit/trace.nw"
+#line 665 "lit/trace.nw"
     for (int o : out) tr.outputs_.push_back(renamed[static_cast<std::size_t>(o)]);
     tr.stats_.nodes = tr.size();
     tr.stats_.guards = static_cast<int>(tr.guards_.size());
     tr.stats_.constants = static_cast<int>(tr.consts_.size());
     return tr;
 }
+// <<Reduce a polynomial by the identity of a sine-cosine pair>>
+#line 1084 "lit/trace.nw"
+inline TracePolynomial reduce_by_pair(const TracePolynomial& p, int s) {
+    TracePolynomial q;
+    std::vector<TraceTerm> work(p.begin(), p.end());
+    while (!work.empty()) {
+        const TraceTerm t = work.back();
+        work.pop_back();
+        if (std::count(t.m.atom.begin(), t.m.atom.begin() + t.m.degree, s) < 2) { add_term(q, t.m, t.c); continue; }
+        TraceMonomial rest;                                   // t.m without s^2
+        std::copy_if(t.m.atom.begin(), t.m.atom.begin() + t.m.degree, rest.atom.begin(),
+                     [&, skipped = 0](int a) mutable { return a != s || ++skipped > 2; });
+        rest.degree = t.m.degree - 2;
+        work.push_back({rest, t.c});
+        const TraceMonomial cc{{s + 1, s + 1, -1, -1}, 2};
+        work.push_back({*times(rest, cc), -t.c});
+    }
+    return q;
+}
+// <<Drop the dead nodes of the enclosure program>>
+#line 1339 "lit/trace.nw"
+inline void drop_dead_nodes(std::vector<TraceNode>& E, std::vector<TraceBlock>& blocks, std::vector<int>& outputs) {
+    const std::size_t N = E.size();
+    std::vector<char> live(N, 0);
+    for (int o : outputs) live[static_cast<std::size_t>(o)] = 1;
+    for (std::size_t i = N; i-- > 0;) {
+        const TraceOp op = E[i].op;
+        if (op == TraceOp::guard_positive || op == TraceOp::guard_finite) live[i] = 1;
+        if (op == TraceOp::cos_of_pair && live[i]) live[i - 1] = 1;           // its sine computes it
+        if (!live[i]) continue;
+        if (E[i].a >= 0) live[static_cast<std::size_t>(E[i].a)] = 1;
+        if (E[i].b >= 0) live[static_cast<std::size_t>(E[i].b)] = 1;
+        if (op == TraceOp::solve || op == TraceOp::solve_for_intervals)
+            for (int o : blocks[static_cast<std::size_t>(E[i].k)].operands) live[static_cast<std::size_t>(o)] = 1;
+    }
+    for (std::size_t i = 0; i < N; ++i) {                                  // pairs and solves stay whole
+        if (E[i].op == TraceOp::cos_of_pair && live[i - 1]) live[i] = 1;
+        if (E[i].op == TraceOp::solve_part && live[static_cast<std::size_t>(E[i].a)]) live[i] = 1;
+    }
+    std::vector<int> renamed(N, -1);
+    std::vector<TraceNode> kept;
+    for (std::size_t i = 0; i < N; ++i) {
+        if (!live[i]) continue;
+        TraceNode n = E[i];
+        if (n.a >= 0) n.a = renamed[static_cast<std::size_t>(n.a)];
+        if (n.b >= 0) n.b = renamed[static_cast<std::size_t>(n.b)];
+        renamed[i] = static_cast<int>(kept.size());
+        kept.push_back(n);
+    }
+    for (TraceBlock& b : blocks)
+        for (int& o : b.operands) o = renamed[static_cast<std::size_t>(o)];
+    for (int& o : outputs) o = renamed[static_cast<std::size_t>(o)];
+    E = std::move(kept);
+}
+// <<Derive the enclosure program of a trace>>
+#line 1108 "lit/trace.nw"
+inline void Trace::derive_enclosure_program() {
+    const std::size_t N = nodes_.size();
+    std::vector<std::optional<TracePolynomial>> poly(N);
+    std::vector<int> pairs;                                   // the sines of the sin-cos pairs
+    const auto operand = [&](int a) {
+        if (poly[static_cast<std::size_t>(a)]) return *poly[static_cast<std::size_t>(a)];
+        TraceMonomial m;
+        m.atom[0] = a;
+        m.degree = 1;
+        return TracePolynomial{{m, Interval(1.0)}};
+    };
+    std::vector<char> rewrite(N, 0);
+    for (std::size_t i = 0; i < N; ++i) {
+        const TraceNode& n = nodes_[i];
+        
+// <<Write one node as a polynomial, or leave it an atom>>
+#line 1161 "lit/trace.nw"
+switch (n.op) {
+case TraceOp::constant: poly[i] = TracePolynomial{{TraceMonomial{}, consts_[static_cast<std::size_t>(n.k)].enclosure}}; break;
+case TraceOp::add: case TraceOp::sub: {
+    TracePolynomial p = operand(n.a);
+    for (const TraceTerm& t : operand(n.b)) add_term(p, t.m, n.op == TraceOp::add ? t.c : -t.c);
+    if (static_cast<int>(p.size()) <= trace_polynomial_terms) poly[i] = std::move(p);
+    break;
+}
+case TraceOp::neg: {
+    TracePolynomial p = operand(n.a);
+    for (TraceTerm& t : p) t.c = -t.c;
+    poly[i] = std::move(p);
+    break;
+}
+case TraceOp::mul: poly[i] = times(operand(n.a), operand(n.b)); break;
+case TraceOp::sqr: poly[i] = times(operand(n.a), operand(n.a)); break;
+case TraceOp::div: {
+    const TraceNode& d = nodes_[static_cast<std::size_t>(n.b)];
+    if (d.op != TraceOp::constant) break;
+    const Interval& den = consts_[static_cast<std::size_t>(d.k)].enclosure;
+    if (!certainly_positive(den) && !certainly_positive(-den)) break;      // 0 in the divisor: an atom
+    const Interval r = Interval(1.0) / den;
+    TracePolynomial p = operand(n.a);
+    for (TraceTerm& t : p) t.c = t.c * r;
+    poly[i] = std::move(p);
+    break;
+}
+default: break;                                               // an atom
+}
+#line 1123 "lit/trace.nw"
+        if (n.op == TraceOp::sin_cos) pairs.push_back(static_cast<int>(i));
+        if (!poly[i] || pairs.empty()) continue;
+        TracePolynomial reduced = *poly[i];
+        for (int sine : pairs) reduced = reduce_by_pair(reduced, sine);
+        const auto terms = [&](int a) { return a >= 0 && poly[static_cast<std::size_t>(a)] ? poly[static_cast<std::size_t>(a)]->size() : std::size_t{1}; };
+        const bool cancelled = (n.op == TraceOp::add || n.op == TraceOp::sub) && poly[i]->size() < terms(n.a) + terms(n.b);
+        if ((reduced.size() < poly[i]->size() || cancelled) && single_use(reduced)) {
+            rewrite[i] = 1;
+            poly[i] = std::move(reduced);
+        }
+    }
+    const bool cramer = std::any_of(blocks_.begin(), blocks_.end(), [](const TraceBlock& b) { return b.n == 2; });
+    if (!cramer && std::find(rewrite.begin(), rewrite.end(), 1) == rewrite.end()) return;   // nothing to gain
+    
+// <<Copy the point program, emitting the rewritten nodes as polynomials>>
+#line 1200 "lit/trace.nw"
+std::vector<TraceNode> E;
+std::vector<TraceBlock> blocks;
+std::vector<int> renamed(N, -1);
+std::map<std::tuple<int, int, int, int>, int> emitted;       // (op, a, b, k) -> node of E
+for (std::size_t i = 0; i < N; ++i) {
+    if (rewrite[i]) { renamed[i] = emit_polynomial(*poly[i], renamed, E, emitted); continue; }
+    if (nodes_[i].op == TraceOp::solve && blocks_[static_cast<std::size_t>(nodes_[i].k)].n == 2) {
+        
+// <<Solve a system of two by Cramer's rule in the enclosure program>>
+#line 1267 "lit/trace.nw"
+const TraceBlock& block = blocks_[static_cast<std::size_t>(nodes_[i].k)];
+const auto op = [&](int j) { return block.operands[static_cast<std::size_t>(j)]; };  // M by columns, then b
+const auto node = [&](TraceOp o, int a, int b) {
+    const auto [it, fresh] = emitted.try_emplace({static_cast<int>(o), a, b, 0}, 0);
+    if (fresh) { it->second = static_cast<int>(E.size()); E.push_back({o, a, b, 0}); }
+    return it->second;
+};
+const auto product = [&](int a, int b) { return a == b ? node(TraceOp::sqr, a, -1) : node(TraceOp::mul, std::min(a, b), std::max(a, b)); };
+const auto r = [&](int j) { return renamed[static_cast<std::size_t>(op(j))]; };
+TraceBlock copy = block;                                      // the elimination, for Interval replays
+for (int& o : copy.operands) o = renamed[static_cast<std::size_t>(o)];
+blocks.push_back(std::move(copy));
+const int eliminated = static_cast<int>(E.size());
+E.push_back({TraceOp::solve_for_intervals, -1, -1, static_cast<int>(blocks.size()) - 1});
+E.push_back({TraceOp::solve_part, eliminated, -1, static_cast<int>(blocks.size()) - 1});
+std::optional<TracePolynomial> d = times(operand(op(0)), operand(op(3)));
+const std::optional<TracePolynomial> off = times(operand(op(2)), operand(op(1)));
+if (d && off) {
+    for (const TraceTerm& t : *off) add_term(*d, t.m, -t.c);
+    for (int sine : pairs) *d = reduce_by_pair(*d, sine);
+}
+const int det = d && single_use(*d) ? emit_polynomial(*d, renamed, E, emitted)
+                                    : node(TraceOp::sub, product(r(0), r(3)), product(r(2), r(1)));
+for (const int minor : {r(0), det}) {
+    guards_.push_back({TraceOp::guard_positive, true, block.who + ": the " + block.what + " of two unknowns, solved "
+                       "by Cramer's rule, needs a certainly positive leading minor (pivot)"});
+    E.push_back({TraceOp::guard_positive, minor, -1, static_cast<int>(guards_.size()) - 1});
+}
+const int x1 = node(TraceOp::div, node(TraceOp::sub, product(r(3), r(4)), product(r(2), r(5))), det);
+const int x2 = node(TraceOp::div, node(TraceOp::sub, product(r(0), r(5)), product(r(1), r(4))), det);
+renamed[i] = node(TraceOp::meet, eliminated, x1);
+renamed[i + 1] = node(TraceOp::meet, eliminated + 1, x2);
+#line 1208 "lit/trace.nw"
+        ++i;                                                  // the part: renamed above
+        continue;
+    }
+    TraceNode n = nodes_[i];
+    if (n.a >= 0) n.a = renamed[static_cast<std::size_t>(n.a)];
+    if (n.b >= 0) n.b = renamed[static_cast<std::size_t>(n.b)];
+    if (n.op == TraceOp::solve) {
+        TraceBlock block = blocks_[static_cast<std::size_t>(n.k)];
+        for (int& o : block.operands) o = renamed[static_cast<std::size_t>(o)];
+        blocks.push_back(std::move(block));
+    }
+    if (n.op == TraceOp::solve || n.op == TraceOp::solve_part) n.k = static_cast<int>(blocks.size()) - 1;
+    renamed[i] = static_cast<int>(E.size());
+    E.push_back(n);
+}
+std::vector<int> outputs;
+for (int o : outputs_) outputs.push_back(renamed[static_cast<std::size_t>(o)]);
+drop_dead_nodes(E, blocks, outputs);
+enc_nodes_ = std::move(E);
+enc_blocks_ = std::move(blocks);
+enc_outputs_ = std::move(outputs);
+stats_.identities = static_cast<int>(std::count(rewrite.begin(), rewrite.end(), 1));
+stats_.enclosure_nodes = static_cast<int>(enc_nodes_.size());
+#line 1137 "lit/trace.nw"
+}
+// <<Emit a polynomial into the enclosure program>>
+#line 1306 "lit/trace.nw"
+inline int Trace::emit_polynomial(const TracePolynomial& p, const std::vector<int>& renamed,
+                                  std::vector<TraceNode>& E,
+                                  std::map<std::tuple<int, int, int, int>, int>& emitted) {
+    const auto node = [&](TraceOp op, int a, int b, int k) {
+        const auto [it, fresh] = emitted.try_emplace({static_cast<int>(op), a, b, k}, 0);
+        if (fresh) { it->second = static_cast<int>(E.size()); E.push_back({op, a, b, k}); }
+        return it->second;
+    };
+    const auto constant = [&](const Interval& c) {
+        consts_.push_back({c, mid(c)});
+        return node(TraceOp::constant, -1, -1, static_cast<int>(consts_.size()) - 1);
+    };
+    int sum = -1;
+    for (const TraceTerm& t : p) {
+        int prod = -1;
+        for (int j = 0; j < t.m.degree; ++j) {
+            const int a = renamed[static_cast<std::size_t>(t.m.atom[static_cast<std::size_t>(j)])];
+            const bool square = j + 1 < t.m.degree && t.m.atom[static_cast<std::size_t>(j + 1)] == t.m.atom[static_cast<std::size_t>(j)];
+            const int f = square ? node(TraceOp::sqr, a, -1, 0) : a;
+            if (square) ++j;
+            prod = prod < 0 ? f : node(TraceOp::mul, std::min(prod, f), std::max(prod, f), 0);
+        }
+        const bool negative = prod >= 0 && trace_exactly(t.c, -1.0);     // a constant term keeps its sign
+        if (prod < 0) prod = constant(t.c);
+        else if (!trace_exactly(t.c, 1.0) && !negative) prod = node(TraceOp::mul, constant(t.c), prod, 0);
+        if (sum < 0) sum = negative ? node(TraceOp::neg, prod, -1, 0) : prod;
+        else sum = node(negative ? TraceOp::sub : TraceOp::add, sum, prod, 0);
+    }
+    return sum >= 0 ? sum : constant(Interval(0.0));
+}
 // <<Teach Verimob the recording scalar>>
-#line 696 "lit/trace.nw"
+#line 740 "lit/trace.nw"
 template <> struct ScalarTraits<Traced> {
     using value_type = Traced;
     static constexpr bool is_enclosure = false;
@@ -490,7 +787,7 @@ inline std::ostream& operator<<(std::ostream& os, const Traced& x) {
 }
 static_assert(Scalar<Traced>);
 // <<Replay the trace in an arithmetic>>
-#line 735 "lit/trace.nw"
+#line 779 "lit/trace.nw"
 template <class U> U Trace::constant_as(int k) const {
     const TraceConstant& c = consts_[static_cast<std::size_t>(k)];
     if constexpr (is_enclosure_v<U>) return param_cast<U>(c.enclosure);
@@ -505,15 +802,16 @@ template <class U> void Trace::check_guard(const TraceNode& n, bool answer, cons
                                describe_value(v) + ")");
 }
 // <<Replay the trace in an arithmetic>>
-#line 751 "lit/trace.nw"
-template <class U> std::size_t Trace::solve_block(int k, std::vector<U>& v, std::size_t at) const {
-    const TraceBlock& block = blocks_[static_cast<std::size_t>(k)];
+#line 795 "lit/trace.nw"
+template <class U>
+std::size_t Trace::solve_block(const std::vector<TraceBlock>& blocks, int k, std::vector<U>& v, std::size_t at) const {
+    const TraceBlock& block = blocks[static_cast<std::size_t>(k)];
     const int n = block.n;
     if constexpr (std::is_same_v<U, double>)
         if (n <= 8) {
             
 // <<Solve a small system in double on the stack, as solve_spd does>>
-#line 779 "lit/trace.nw"
+#line 824 "lit/trace.nw"
 const auto op = [&](int r, int c) { return v[static_cast<std::size_t>(block.operands[static_cast<std::size_t>(c * n + r)])]; };
 std::array<double, 64> L{};
 std::array<double, 8> D{}, x{};
@@ -539,7 +837,7 @@ for (int i = 0; i < n; ++i) x[i] = x[i] / D[i];
 for (int i = n - 1; i >= 0; --i)
     for (int l = i + 1; l < n; ++l) x[i] -= L[l * 8 + i] * x[l];
 for (int i = 0; i < n; ++i) v[at + static_cast<std::size_t>(i)] = x[i];
-#line 757 "lit/trace.nw"
+#line 802 "lit/trace.nw"
             return static_cast<std::size_t>(n - 1);
         }
     MatrixX<U> M(n, n);
@@ -552,25 +850,29 @@ for (int i = 0; i < n; ++i) v[at + static_cast<std::size_t>(i)] = x[i];
     return static_cast<std::size_t>(n - 1);                  // the result slots that follow the solve
 }
 // <<Replay the trace in an arithmetic>>
-#line 807 "lit/trace.nw"
+#line 852 "lit/trace.nw"
 template <class U> VectorX<U> Trace::operator()(const VectorX<U>& x, const U& t) const {
     if (x.size() != dim_)
         throw TraceError("verimob::Trace: the state has " + std::to_string(x.size()) + " entries, the trace " +
                          std::to_string(dim_));
+    const bool reduced = is_enclosure_v<U> && !enc_nodes_.empty();
+    const std::vector<TraceNode>& nodes = reduced ? enc_nodes_ : nodes_;
+    const std::vector<TraceBlock>& blocks = reduced ? enc_blocks_ : blocks_;
+    const std::vector<int>& outputs = reduced ? enc_outputs_ : outputs_;
     
 // <<Take the array of values of the replay>>
-#line 846 "lit/trace.nw"
+#line 903 "lit/trace.nw"
 std::vector<U> own;
 std::vector<U>* values = &own;
 if constexpr (std::is_same_v<U, double>) {
     thread_local std::vector<double> reused;
     values = &reused;
 }
-values->resize(nodes_.size());
+values->resize(nodes.size());
 std::vector<U>& v = *values;
-#line 812 "lit/trace.nw"
-    for (std::size_t i = 0; i < nodes_.size(); ++i) {
-        const TraceNode& n = nodes_[i];
+#line 861 "lit/trace.nw"
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+        const TraceNode& n = nodes[i];
         switch (n.op) {
         case TraceOp::add: v[i] = v[n.a] + v[n.b]; break;
         case TraceOp::sub: v[i] = v[n.a] - v[n.b]; break;
@@ -586,18 +888,27 @@ std::vector<U>& v = *values;
             else { v[i] = sin(v[n.a]); v[i + 1] = cos(v[n.a]); }
             ++i;
             break;
-        case TraceOp::solve: i += solve_block(n.k, v, i); break;
+        case TraceOp::solve: i += solve_block(blocks, n.k, v, i); break;
+        case TraceOp::solve_for_intervals:                        // only Interval meets two solutions
+            if constexpr (std::is_same_v<U, Interval>) i += solve_block(blocks, n.k, v, i);
+            else i += static_cast<std::size_t>(blocks[static_cast<std::size_t>(n.k)].n - 1);
+            break;
+        case TraceOp::meet:
+            if constexpr (std::is_same_v<U, Interval>) v[i] = meet_enclosures(v[n.a], v[n.b]);
+            else v[i] = v[n.b];
+            break;
         default: v[i] = trace_apply<U>(n.op, v[n.a], v[n.b >= 0 ? n.b : n.a], n.k);
         }
     }
-    VectorX<U> y(static_cast<Eigen::Index>(outputs_.size()));
-    for (std::size_t i = 0; i < outputs_.size(); ++i) y(static_cast<Eigen::Index>(i)) = v[outputs_[i]];
+    VectorX<U> y(static_cast<Eigen::Index>(outputs.size()));
+    for (std::size_t i = 0; i < outputs.size(); ++i) y(static_cast<Eigen::Index>(i)) = v[outputs[i]];
     return y;
 }
 // <<Record a trace of a right-hand side>>
-#line 866 "lit/trace.nw"
+#line 923 "lit/trace.nw"
 struct TraceOptions {
     bool simplify = true;     // fold, share, drop identities and dead nodes, pair sin and cos
+    bool pythagoras = true;   // and give enclosure replays a program reduced by sin^2 + cos^2 = 1
 };
 template <class Fn>
 Trace record_trace(const Fn& f, const Eigen::VectorXd& x0, double t0 = 0.0, TraceOptions options = {}) {
@@ -610,7 +921,9 @@ Trace record_trace(const Fn& f, const Eigen::VectorXd& x0, double t0 = 0.0, Trac
     if (y.size() != n)
         throw TraceError("verimob::record_trace: f returned " + std::to_string(y.size()) +
                          " components for a state of dimension " + std::to_string(n));
-    return recorder.finish(y, n);
+    Trace tr = recorder.finish(y, n);
+    if (options.simplify && options.pythagoras) tr.derive_enclosure_program();
+    return tr;
 }
 template <template <class> class Model, class Params>
 Trace trace_model(const Params& params, const Eigen::VectorXd& x0, double t0 = 0.0, TraceOptions options = {}) {
@@ -625,5 +938,104 @@ Trace trace_model(const Params& params, const Eigen::VectorXd& x0, double t0 = 0
     tr.set_state_names(std::move(names));
     return tr;
 }
-#line 69 "lit/trace.nw"
+// <<Say which arithmetics replay a family's trace>>
+#line 1400 "lit/trace.nw"
+enum class Evaluation { traced, untraced };
+template <template <class> class Model> inline constexpr bool traceable_model = true;
+template <class U> constexpr bool replays_trace() {
+    if constexpr (std::is_same_v<U, double>) return true;
+    else if constexpr (std::is_same_v<U, Traced>) return false;
+    else if constexpr (!requires { typename ScalarTraits<U>::value_type; }) return false;
+    else {
+        using V = typename ScalarTraits<U>::value_type;
+        if constexpr (std::is_same_v<V, U>) return false;                       // another base arithmetic
+        else if constexpr (std::is_same_v<V, double>) return is_enclosure_v<U>;  // Interval, Taylor models
+        else return replays_trace<V>();                                           // F<S>, T<S> over those
+    }
+}
+// <<Keep the trace of a model family>>
+#line 1433 "lit/trace.nw"
+class FamilyTrace {
+public:
+    static constexpr long max_recordings = 16;
+    explicit FamilyTrace(bool wanted) : wanted_(wanted) {
+        if (!wanted) reason_ = "the family evaluates the elements (made untraced, or its model is not traceable)";
+    }
+    template <template <class> class Model, class Params, class U>
+    std::optional<VectorX<U>> evaluate(const Params& params, const VectorX<U>& x, const U& t);
+    const Trace* current() const noexcept { return current_.load(std::memory_order_acquire); }
+    long recordings() const noexcept { return recordings_.load(std::memory_order_relaxed); }
+    long fallbacks() const noexcept { return fallbacks_.load(std::memory_order_relaxed); }
+    std::string status() const;
+private:
+    template <template <class> class Model, class Params, class U>
+    void record(const Params& params, const VectorX<U>& x, const U& t, const Trace* failed);
+    const bool wanted_;
+    std::atomic<const Trace*> current_{nullptr};   // the trace replayed now; one of recorded_
+    std::vector<std::unique_ptr<const Trace>> recorded_;   // every trace made, kept while the family lives
+    std::atomic<bool> refused_{false};
+    std::atomic<long> recordings_{0}, fallbacks_{0};
+    mutable std::mutex mutex_;                 // guards recording and reason_
+    std::string reason_;                       // why the elements evaluated, last time they did
+};
+// <<Replay the family's trace, or say that the elements must evaluate>>
+#line 1464 "lit/trace.nw"
+template <template <class> class Model, class Params, class U>
+std::optional<VectorX<U>> FamilyTrace::evaluate(const Params& params, const VectorX<U>& x, const U& t) {
+    if constexpr (!replays_trace<U>() || !traceable_model<Model>) return std::nullopt;
+    else {
+        if (!wanted_ || refused_.load(std::memory_order_relaxed)) return std::nullopt;
+        const Trace* tr = current_.load(std::memory_order_acquire);
+        if (!tr) {
+            record<Model>(params, x, t, nullptr);
+            if (!(tr = current_.load(std::memory_order_acquire))) return std::nullopt;
+        }
+        if (x.size() != tr->dim()) return std::nullopt;
+        try {
+            return (*tr)(x, t);
+        } catch (const TraceBranchError& e) {
+            fallbacks_.fetch_add(1, std::memory_order_relaxed);
+            if (recordings() < max_recordings) record<Model>(params, x, t, tr);
+            const std::lock_guard<std::mutex> lock(mutex_);
+            reason_ = e.what();
+            return std::nullopt;
+        }
+    }
+}
+// <<Record the family's trace at the state of an evaluation>>
+#line 1499 "lit/trace.nw"
+template <template <class> class Model, class Params, class U>
+void FamilyTrace::record(const Params& params, const VectorX<U>& x, const U& t, const Trace* failed) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (current_.load(std::memory_order_acquire) != failed || recordings() >= max_recordings) return;
+    Eigen::VectorXd x0(x.size());
+    double t0 = 0.0;
+    try {
+        for (Eigen::Index i = 0; i < x.size(); ++i) x0(i) = midpoint_value(x(i));
+        t0 = midpoint_value(t);
+    } catch (const std::exception&) {
+        return;                                           // no midpoint yet (a Taylor input not set)
+    }
+    if (!x0.allFinite() || !std::isfinite(t0)) return;
+    try {
+        recorded_.push_back(std::make_unique<const Trace>(trace_model<Model>(params, x0, t0)));
+        current_.store(recorded_.back().get(), std::memory_order_release);
+        recordings_.fetch_add(1, std::memory_order_relaxed);
+    } catch (const TraceError& e) {
+        refused_.store(true, std::memory_order_relaxed);
+        reason_ = std::string("the model cannot be traced: ") + e.what();
+    } catch (const std::exception& e) {
+        reason_ = std::string("the trace could not be recorded at this state: ") + e.what();
+    }
+}
+inline std::string FamilyTrace::status() const {
+    const Trace* tr = current();
+    std::string s = tr ? "replays a trace of " + std::to_string(tr->size()) + " nodes" : "has no trace";
+    s += " (" + std::to_string(recordings()) + " recordings, " + std::to_string(fallbacks()) +
+         " evaluations left the recorded branches)";
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (!reason_.empty()) s += "; the elements evaluated last because: " + reason_;
+    return s;
+}
+#line 96 "lit/trace.nw"
 }  // namespace verimob

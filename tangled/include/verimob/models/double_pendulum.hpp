@@ -1,5 +1,5 @@
 // Tangled from lit/mechanics.nw by notangle; do not edit: edit lit/mechanics.nw and run make tangle.
-#line 164 "lit/mechanics.nw"
+#line 165 "lit/mechanics.nw"
 // verimob/models/double_pendulum.hpp — the double pendulum of the paper: closed form and Fig. 3 chain.
 #pragma once
 #include <array>
@@ -10,7 +10,7 @@
 
 namespace verimob {
 // <<Hold the data and the initial box of the paper's double pendulum>>
-#line 2132 "lit/mechanics.nw"
+#line 2152 "lit/mechanics.nw"
 struct DoublePendulumParams {
     Interval m1{1.0}, m2{1.0}, l1{1.0}, l2{1.0}, g{"9.81"};
 };
@@ -30,7 +30,7 @@ inline Eigen::VectorXd paper_nominal_state() {      // 3 pi/4, -11 pi/20, 0.43, 
 }
 inline std::vector<std::string> double_pendulum_state_names() { return {"psi1", "psi2", "psi1d", "psi2d"}; }
 // <<Write the mass matrix and the forces of the double pendulum>>
-#line 2078 "lit/mechanics.nw"
+#line 2098 "lit/mechanics.nw"
 template <class S> struct DoublePendulumEquations {
     S M11, M12, M22, Q1, Q2;
     S sin_psi2;                          // for the factored determinant
@@ -48,7 +48,7 @@ DoublePendulumEquations<S> double_pendulum_equations(const S& psi1, const S& psi
     return e;
 }
 // <<Solve the closed form by Cramer's rule and write the energy>>
-#line 2106 "lit/mechanics.nw"
+#line 2126 "lit/mechanics.nw"
 enum class DeterminantForm { Expanded, Factored };
 
 template <class S>
@@ -67,7 +67,7 @@ S double_pendulum_energy(const S& psi1, const S& psi2, const S& w1, const S& w2,
     return kinetic - (m1 + m2) * g * l1 * cos(psi1) - m2 * g * l2 * cos(psi1 + psi2);
 }
 // <<Evaluate the closed form as a right-hand side>>
-#line 2158 "lit/mechanics.nw"
+#line 2178 "lit/mechanics.nw"
 struct DoublePendulumFormula {
     DoublePendulumParams params{};
     DeterminantForm form = DeterminantForm::Factored;
@@ -86,13 +86,13 @@ struct DoublePendulumFormula {
     }
 };
 // <<Build the double pendulum of Fig. 3>>
-#line 2189 "lit/mechanics.nw"
+#line 2209 "lit/mechanics.nw"
 template <class t>
 TMoMechanicalSystem<t> double_pendulum_chain(const t& mass1, const t& mass2, const t& L1, const t& L2,
                                              const t& g) {
     
 // <<Write the chain of Fig. 3 with the data as arguments>>
-#line 2224 "lit/mechanics.nw"
+#line 2244 "lit/mechanics.nw"
 TMoFrame<t> K0, K1, K2, K3, K4;
 TMoAngularVariable<t> psi1, psi2;
 // transmission elements
@@ -108,7 +108,7 @@ Pend << R1<<rod1<<Tip1<<R2<<rod2<<Tip2;
 // dynamics
 TMoVariableList<t> q; q << psi1<<psi2;
 TMoMechanicalSystem<t> S(q,Pend,K0,zAxis,g);
-#line 2193 "lit/mechanics.nw"
+#line 2213 "lit/mechanics.nw"
     psi1.named("psi1"); psi2.named("psi2");
     K0.named("K0"); K1.named("K1"); K2.named("K2"); K3.named("K3"); K4.named("K4");
     return S;
@@ -120,7 +120,7 @@ template <class t> struct DoublePendulum {
     const TMoMechanicalSystem<t> system;
 };
 // <<Evaluate the chain with its data as parameters>>
-#line 2212 "lit/mechanics.nw"
+#line 2232 "lit/mechanics.nw"
 struct DoublePendulumChainWithData {
     DoublePendulumParams params{};       // the nominal data, named by parameters()
     template <class U> VectorX<U> operator()(const VectorX<U>& x, const U& t, const VectorX<U>& p) const {
@@ -130,5 +130,5 @@ struct DoublePendulumChainWithData {
         return {{"m1", params.m1}, {"m2", params.m2}, {"l1", params.l1}, {"l2", params.l2}, {"g", params.g}};
     }
 };
-#line 179 "lit/mechanics.nw"
+#line 180 "lit/mechanics.nw"
 }  // namespace verimob
