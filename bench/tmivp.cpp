@@ -12,7 +12,7 @@ static IVector initial_box() {
     return paper_initial_box();             // models/double_pendulum.hpp
 }
 // <<Run the solver at one order>>
-#line 1891 "lit/tmivp.nw"
+#line 1909 "lit/tmivp.nw"
 template <class Fn>
 static void run_order(const char* label, const Fn& f, int order, const TaylorModelIvpOptions& rc, int q = 4,
                       bool ldb = true) {
@@ -52,4 +52,17 @@ int main(int argc, char** argv) {
     run_order("formula", DoublePendulumFormula{}, 12, interval);
     std::printf("\nThe order q of the flow's Jacobian (QR remainder, formula, order 12):\n");
     for (int q : {1, 2, 3, 4, 6, 8}) run_order("formula", DoublePendulumFormula{}, 12, qr, q);
+    
+// <<Split the element model's initial box towards t = 5>>
+#line 1897 "lit/tmivp.nw"
+std::printf("\nSplit initial box, elements, QR remainder, order 12, towards t = 5 (two threads):\n");
+for (int pieces : {8, 32, 128}) {
+    const auto start = std::chrono::steady_clock::now();
+    const SplitResult r = integrate_split_tm(elements, initial_box(), 0.0, 5.0, qr, pieces);
+    std::printf("  at most %3d pieces: verified to t = %.3f s with %zu pieces, wall %.1f s", pieces, r.t_reached,
+                r.pieces.size(), r.wall_seconds);
+    if (r.t_reached >= 3.0) std::printf(", width of psi1 at t = 3: %.3f", width(r.hull_at(3.0)(0)));
+    std::printf("  (%.1f s)\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+}
+#line 1888 "lit/tmivp.nw"
 }
