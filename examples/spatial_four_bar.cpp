@@ -1,5 +1,5 @@
 // Tangled from lit/closedloop.nw by notangle; do not edit: edit lit/closedloop.nw and run make tangle.
-#line 1796 "lit/closedloop.nw"
+#line 1826 "lit/closedloop.nw"
 // examples/spatial_four_bar.cpp — the paper's Table 7: M and F of the spatial four-bar, verified (lit/closedloop.nw).
 #include <algorithm>
 #include <chrono>
@@ -11,7 +11,7 @@
 using namespace verimob;
 
 // <<Evaluate M and F of the spatial four-bar in intervals>>
-#line 1819 "lit/closedloop.nw"
+#line 1849 "lit/closedloop.nw"
 std::string outward_fixed(const Interval& x, int decimals) {          // "[lo, hi]", rounded outward
     mpfr_t v;
     mpfr_init2(v, 64);
@@ -35,7 +35,7 @@ Table7 table7(const SpatialFourBarParams& p, const Interval& beta, const Interva
     return {M(0, 0), F(0), s};
 }
 // <<Compare the constraint Jacobians of the elements and of AD>>
-#line 1907 "lit/closedloop.nw"
+#line 1937 "lit/closedloop.nw"
 struct Jacobians { IMatrix elements, ad; IVector closure; };
 Jacobians jacobians(const SpatialFourBarParams& p) {
     const TMoMechanicalSystem<Interval> S = spatial_four_bar<Interval>(p);
@@ -49,7 +49,7 @@ Jacobians jacobians(const SpatialFourBarParams& p) {
     const IMatrix ad = value_and_jacobian(g, theta).second;
     
 // <<Take the elements' Jacobian by unit-velocity passes of the open tree>>
-#line 1927 "lit/closedloop.nw"
+#line 1957 "lit/closedloop.nw"
 const TMoMechanicalSystem<Interval> open = spatial_four_bar<Interval>(p, false);
 IVector qo(7), zo = IVector::Constant(7, Interval(0.0));
 qo << Interval("0.5"), theta;
@@ -70,11 +70,11 @@ for (int j = 0; j < 6; ++j) {
     yz.chord()->rates(A, B, rates + 5, second + 5);
     for (int i = 0; i < 6; ++i) elements(i, j) = rates[i];
 }
-#line 1919 "lit/closedloop.nw"
+#line 1949 "lit/closedloop.nw"
     return {elements, ad, theta};
 }
 // <<Find the widest search box each operator proves>>
-#line 1955 "lit/closedloop.nw"
+#line 1985 "lit/closedloop.nw"
 struct Radius { double r = 0.0; int iterations = 0; double seconds = 0.0; };
 Radius widest_proved(const SpatialFourBarClosure& g, const Eigen::VectorXd& centre, NonlinearMethod method) {
     for (int k = 0; k <= 30; ++k) {
@@ -90,13 +90,13 @@ Radius widest_proved(const SpatialFourBarClosure& g, const Eigen::VectorXd& cent
     return {};
 }
 
-#line 1810 "lit/closedloop.nw"
+#line 1840 "lit/closedloop.nw"
 int main() {
     verimob::book::BookValues values("spatial_four_bar");
     const SpatialFourBarParams p;
     
 // <<Write Table 7 for the spatial four-bar>>
-#line 1860 "lit/closedloop.nw"
+#line 1890 "lit/closedloop.nw"
 const Interval beta("0.5"), beta_d(1.0), beta_d_range("[0.99, 1.01]");
 const Table7 point = table7(p, beta, beta_d), range = table7(p, beta, beta_d_range);
 const TMoMechanicalSystem<double> Sd = spatial_four_bar<double>(p);
@@ -108,12 +108,12 @@ for (int k = 0; k <= 200; ++k) {
     lo = std::min(lo, F); hi = std::max(hi, F);
 }
 // <<Enclose F over the velocity interval by its quadratic form>>
-#line 1853 "lit/closedloop.nw"
+#line 1883 "lit/closedloop.nw"
 const Interval F0 = table7(p, beta, Interval(0.0)).F;
 const Interval quadratic = F0 + (point.F - F0) * sqr(beta_d_range);
 require_invariant(quadratic.lower() <= lo && hi <= quadratic.upper(), "examples/spatial_four_bar",
                   "the quadratic form encloses the sampled forces");
-#line 1871 "lit/closedloop.nw"
+#line 1901 "lit/closedloop.nw"
 std::ofstream t7("table7.tex");
 char row[512];
 t7 << "the paper, points & [1.03043] & [$-$0.05104] \\\\\n"
@@ -142,10 +142,10 @@ std::printf("Table 7: M = [%.17g, %.17g], F = [%.17g, %.17g] (%.1f ms)\n", point
             point.F.lower(), point.F.upper(), point.seconds * 1e3);
 std::printf("  beta' +- 1%%: M = [%.8f, %.8f], F = [%.8f, %.8f]; sampled range of F [%.8f, %.8f]\n", range.M.lower(),
             range.M.upper(), range.F.lower(), range.F.upper(), lo, hi);
-#line 1814 "lit/closedloop.nw"
+#line 1844 "lit/closedloop.nw"
     
 // <<Write the Jacobian comparison and the search radii>>
-#line 1972 "lit/closedloop.nw"
+#line 2002 "lit/closedloop.nw"
 const Jacobians J = jacobians(p);
 double w_el = 0.0, w_ad = 0.0, differ = 0.0;
 for (int i = 0; i < 6; ++i)
@@ -175,5 +175,5 @@ for (const auto method : {NonlinearMethod::Krawczyk, NonlinearMethod::NewtonGaus
     std::printf("%s: widest search box radius %.3g (%d iterations, %.1f ms)\n", to_string(method), R.r, R.iterations,
                 R.seconds * 1e3);
 }
-#line 1815 "lit/closedloop.nw"
+#line 1845 "lit/closedloop.nw"
 }

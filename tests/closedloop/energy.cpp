@@ -1,11 +1,11 @@
 // Tangled from lit/closedloop.nw by notangle; do not edit: edit lit/closedloop.nw and run make tangle.
-#line 2592 "lit/closedloop.nw"
+#line 2622 "lit/closedloop.nw"
 #include "../support/prelude.hpp"
 #include "verimob/lohner.hpp"
 #include "verimob/models/four_bar.hpp"
 
 // <<Enclose the energy of the four-bar over a box of states>>
-#line 2601 "lit/closedloop.nw"
+#line 2631 "lit/closedloop.nw"
 Interval four_bar_energy(const IVector& x) {
     const FourBar<Interval> model;
     IVector q(1), qd(1), qdd(1);
@@ -20,7 +20,7 @@ Interval four_bar_energy(const IVector& x) {
     return E;
 }
 // <<Test that the Lohner enclosures of the four-bar keep the energy>>
-#line 2617 "lit/closedloop.nw"
+#line 2647 "lit/closedloop.nw"
 TEST_CASE("the Lohner enclosures of the four-bar contain the initial energy", "[closedloop][lohner]") {
     const FourBarModel model;
     const IVector x0 = four_bar_initial_box();

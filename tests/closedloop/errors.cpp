@@ -1,10 +1,10 @@
 // Tangled from lit/closedloop.nw by notangle; do not edit: edit lit/closedloop.nw and run make tangle.
-#line 2656 "lit/closedloop.nw"
+#line 2686 "lit/closedloop.nw"
 #include "../support/prelude.hpp"
 #include "verimob/models/four_bar.hpp"
 
 // <<Build a four-bar with one thing wrong>>
-#line 2665 "lit/closedloop.nw"
+#line 2695 "lit/closedloop.nw"
 enum class Wrong { nothing, no_length, first_joint, point_b, foreign_frame, listed };
 inline MechanicalSystem<double> four_bar_with(Wrong wrong, double coupler = 1.2) {
     MoFrame K0("K0"), K1("K1"), K2("K2"), K3("K3"), K4("K4"), K5("K5"), elsewhere("elsewhere");
@@ -29,7 +29,7 @@ inline MechanicalSystem<double> four_bar_with(Wrong wrong, double coupler = 1.2)
     return MoMechanicalSystem(q, chain, K0, zAxis);
 }
 // <<Test the messages for a badly cut loop>>
-#line 2691 "lit/closedloop.nw"
+#line 2721 "lit/closedloop.nw"
 TEST_CASE("a badly cut loop is refused with a message naming what is wrong", "[closedloop][errors]") {
     CHECK_NOTHROW(four_bar_with(Wrong::nothing));
     CHECK_THROWS_WITH(four_bar_with(Wrong::no_length), Contains("closes_at"));
@@ -42,7 +42,7 @@ TEST_CASE("a badly cut loop is refused with a message naming what is wrong", "[c
                       Contains("certainly positive"));
 }
 // <<Test the messages for a loop that cannot close or is at a dead centre>>
-#line 2705 "lit/closedloop.nw"
+#line 2735 "lit/closedloop.nw"
 TEST_CASE("an open loop and a dead centre are refused, in double and in intervals", "[closedloop][errors]") {
     Eigen::VectorXd q(1), qd(1);
     q << 0.523686971267079; qd << 0.0;

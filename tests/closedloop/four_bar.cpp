@@ -1,12 +1,12 @@
 // Tangled from lit/closedloop.nw by notangle; do not edit: edit lit/closedloop.nw and run make tangle.
-#line 2164 "lit/closedloop.nw"
+#line 2194 "lit/closedloop.nw"
 #include "../support/prelude.hpp"
 #include "../support/four_bar_reference.hpp"
 #include "verimob/models/four_bar.hpp"
 using verimob::test::FourBarReference;
 
 // <<Evaluate the four-bar's dependent angle in a workspace>>
-#line 2176 "lit/closedloop.nw"
+#line 2206 "lit/closedloop.nw"
 template <class t> struct DependentAngle { t q, qd, qdd, gap; };
 template <class t>
 DependentAngle<t> dependent_angle(const FourBarParams& p, const t& q, const t& qd, const t& qdd) {
@@ -20,7 +20,7 @@ DependentAngle<t> dependent_angle(const FourBarParams& p, const t& q, const t& q
     return {phi2.q, phi2.qd, phi2.qdd, ws[solved[1]].q};
 }
 // <<Test the closure and the assembly modes of the four-bar>>
-#line 2191 "lit/closedloop.nw"
+#line 2221 "lit/closedloop.nw"
 TEST_CASE("the paper's initial values close the four-bar; assembly mode -1 is the paper's", "[closedloop]") {
     const FourBarReference ref;
     const Big p1("0.523686971267079"), p2("0.763504826177631");
@@ -37,7 +37,7 @@ TEST_CASE("the paper's initial values close the four-bar; assembly mode -1 is th
     CHECK(std::abs(std::remainder(other - phi2, 2.0 * M_PI)) > 1.0);   // a different closure
 }
 // <<Test the dependent angle and its rates against the reference>>
-#line 2209 "lit/closedloop.nw"
+#line 2239 "lit/closedloop.nw"
 TEST_CASE("the dependent angle and its rates agree with the 200-bit reference", "[closedloop]") {
     const FourBarReference ref;
     const FourBarParams p;
@@ -60,7 +60,7 @@ TEST_CASE("the dependent angle and its rates agree with the 200-bit reference", 
     }
 }
 // <<Test the equations of motion of the four-bar against Lagrange's>>
-#line 2241 "lit/closedloop.nw"
+#line 2271 "lit/closedloop.nw"
 TEST_CASE("the four-bar's M and Q agree with Lagrange's equations in 200 bits", "[closedloop]") {
     const FourBarReference ref;
     const FourBarModel model;

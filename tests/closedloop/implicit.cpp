@@ -1,12 +1,12 @@
 // Tangled from lit/closedloop.nw by notangle; do not edit: edit lit/closedloop.nw and run make tangle.
-#line 2273 "lit/closedloop.nw"
+#line 2303 "lit/closedloop.nw"
 #include "../support/prelude.hpp"
 #include "../support/four_bar_reference.hpp"
 #include "verimob/models/four_bar.hpp"
 using verimob::test::FourBarReference;
 
 // <<Build the planar four-bar with the implicit solver>>
-#line 2283 "lit/closedloop.nw"
+#line 2313 "lit/closedloop.nw"
 template <class t>
 MechanicalSystem<t> implicit_four_bar(double start, NonlinearMethod method = NonlinearMethod::Krawczyk,
                                       double coupler = 1.2) {
@@ -34,7 +34,7 @@ MechanicalSystem<t> implicit_four_bar(double start, NonlinearMethod method = Non
     return TMoMechanicalSystem<t>(q, chain, K0, zAxis, param_cast<t>(Interval("9.81")));
 }
 // <<Test the implicit solver on the planar four-bar>>
-#line 2312 "lit/closedloop.nw"
+#line 2342 "lit/closedloop.nw"
 TEST_CASE("the implicit solver closes the planar four-bar as Lagrange's equations say", "[closedloop][implicit]") {
     const FourBarReference ref;
     for (const auto method : {NonlinearMethod::Krawczyk, NonlinearMethod::NewtonGaussSeidel}) {
@@ -80,7 +80,7 @@ TEST_CASE("the implicit solver keeps the assembly of its start and refuses an op
                       Contains("double and in intervals only"));
 }
 // <<Test the implicit solver on the planar four-bar>>
-#line 2363 "lit/closedloop.nw"
+#line 2393 "lit/closedloop.nw"
 TEST_CASE("a badly set up implicit solver is refused with a message", "[closedloop][implicit][errors]") {
     MoFrame K2, K3, K4, K5;
     MoAngularVariable phi2("phi2"), other("other");

@@ -1,12 +1,12 @@
 // Tangled from lit/closedloop.nw by notangle; do not edit: edit lit/closedloop.nw and run make tangle.
-#line 2515 "lit/closedloop.nw"
+#line 2545 "lit/closedloop.nw"
 #include "../support/prelude.hpp"
 #include "../support/spatial_four_bar_reference.hpp"
 #include "verimob/models/spatial_four_bar.hpp"
 using verimob::test::SpatialFourBarReference;
 
 // <<Test the spatial four-bar against Lagrange's equations in 200 bits>>
-#line 2525 "lit/closedloop.nw"
+#line 2555 "lit/closedloop.nw"
 TEST_CASE("the spatial four-bar's M and F agree with Lagrange's equations in 200 bits", "[closedloop][spatial]") {
     const SpatialFourBarReference ref;
     const auto L = verimob::test::reference_equations(ref.model(), {Big("0.5")}, {Big(1.0)});
@@ -31,7 +31,7 @@ TEST_CASE("the spatial four-bar's M and F agree with Lagrange's equations in 200
     }
 }
 // <<Test the closure of the spatial four-bar in 200 bits>>
-#line 2551 "lit/closedloop.nw"
+#line 2581 "lit/closedloop.nw"
 TEST_CASE("the implicit solver's proved closure contains the 200-bit closure", "[closedloop][spatial]") {
     const SpatialFourBarReference ref;
     const auto th = ref.close(Big("0.5"));

@@ -1,5 +1,5 @@
 // Tangled from lit/dae.nw by notangle; do not edit: edit lit/dae.nw and run make tangle.
-#line 931 "lit/dae.nw"
+#line 1093 "lit/dae.nw"
 #include "../support/prelude.hpp"
 #include "verimob/models/four_bar_dae.hpp"
 #include "verimob/mobile_names.hpp"
@@ -7,7 +7,7 @@
 #include <random>
 
 // <<Write the four-bar's DAE residual by hand>>
-#line 945 "lit/dae.nw"
+#line 1107 "lit/dae.nw"
 namespace {
 std::vector<double> hand_residual(const double* x, const double* xd, const double* xdd, double lambda) {
     const double l1 = 1, l2 = 1, a = 1, lc = 1.2, m1 = 1, m2 = 1, g = 9.81;
@@ -20,7 +20,7 @@ std::vector<double> hand_residual(const double* x, const double* xd, const doubl
 }
 }  // namespace
 // <<Test the four-bar's DAE residual against the hand-written one>>
-#line 959 "lit/dae.nw"
+#line 1121 "lit/dae.nw"
 TEST_CASE("the four-bar's DAE residual through the elements is its Lagrange equations", "[dae][four-bar]") {
     const FourBarDaeModel model;
     const MechanicalDaeResidual<FourBarDaeModel> pieces(model);
@@ -42,7 +42,7 @@ TEST_CASE("the four-bar's DAE residual through the elements is its Lagrange equa
     }
 }
 // <<Test the paper's Fig. 13 as printed>>
-#line 992 "lit/dae.nw"
+#line 1154 "lit/dae.nw"
 TEST_CASE("the paper's Fig. 13 compiles as printed and builds both models", "[dae][fig13]") {
     MoFrame KO, K1, K2, K3, K4, K5;
     MoAngularVariable phi1, phi2;
@@ -91,7 +91,7 @@ MoMechanicalSystem mechSysODE(varsODE, PendulumSolved,
     CHECK(mechSysDAE.constraints() == 1);
 }
 // <<Test the messages of a badly built DAE>>
-#line 1131 "lit/dae.nw"
+#line 1293 "lit/dae.nw"
 TEST_CASE("a badly built DAE formulation is refused with a message naming the fault", "[dae][errors]") {
     MoFrame K0("K0"), K1("K1"), K2("K2"), K3("K3"), K4("K4"), K5("K5"), stray("stray");
     MoAngularVariable phi1("phi1"), phi2("phi2");
@@ -129,7 +129,7 @@ TEST_CASE("a badly built DAE formulation is refused with a message naming the fa
                       Contains("phi1") && Contains("not finite"));
 }
 // <<Test the underlying ODE of the four-bar against its hand-written form>>
-#line 1066 "lit/dae.nw"
+#line 1228 "lit/dae.nw"
 namespace {
 template <class S> struct HandUnderlying { S a1, a2, lambda, g, gdot; };
 template <class S> HandUnderlying<S> hand_underlying(const S& p1, const S& p2, const S& w1, const S& w2) {
@@ -170,7 +170,7 @@ TEST_CASE("the underlying ODE of the four-bar is its Lagrange equations with the
         CHECK(std::abs(inv(1) - ref.gdot) < 1e-13 * (1 + std::abs(ref.gdot)));
         
 // <<Check the interval underlying ODE against the interval hand formulas>>
-#line 1120 "lit/dae.nw"
+#line 1282 "lit/dae.nw"
 const IVector X = x.cast<Interval>();
 const HandUnderlying<Interval> iref = hand_underlying(X(0), X(1), X(2), X(3));
 const IVector idx = ode(X, Interval(0.0));
@@ -179,7 +179,7 @@ CHECK(intersect(idx(3), iref.a2).has_value());
 CHECK(contains(idx(2), dx(2)));
 CHECK(width(idx(2)) < 1e-11 * (1 + std::abs(ref.a1)));
 CHECK(intersect(ode.multipliers(X, Interval(0.0))(0), iref.lambda).has_value());
-#line 1105 "lit/dae.nw"
+#line 1267 "lit/dae.nw"
     }
 }
 

@@ -1,5 +1,5 @@
 // Tangled from lit/closedloop.nw by notangle; do not edit: edit lit/closedloop.nw and run make tangle.
-#line 2400 "lit/closedloop.nw"
+#line 2430 "lit/closedloop.nw"
 // tests/support/spatial_four_bar_reference.hpp — the spatial four-bar in 200-bit arithmetic (lit/closedloop.nw).
 #pragma once
 #include <array>
@@ -11,7 +11,7 @@ namespace verimob::test {
 struct SpatialFourBarReference {
     
 // <<Write the two branches of the spatial four-bar in 200 bits>>
-#line 2417 "lit/closedloop.nw"
+#line 2447 "lit/closedloop.nw"
 using Angles = std::array<Big, 6>;                                    // theta2 .. theta7
 struct Pose { BMat R1, R3, R4, R8; BVec K2, K7, KB, K5, K10; };
 static BVec vec(const char* x, const char* y, const char* z) { return {Big(x), Big(y), Big(z)}; }
@@ -36,10 +36,10 @@ std::array<Big, 6> closure(const Big& beta, const Angles& th) const {
     return {dotb(col(P.R3, 0), d), dotb(col(P.R3, 1), d), dotb(col(P.R3, 2), d),
             dotb(col(P.R3, 0), col(P.R8, 1)), dotb(col(P.R3, 0), col(P.R8, 2)), dotb(col(P.R3, 1), col(P.R8, 2))};
 }
-#line 2410 "lit/closedloop.nw"
+#line 2440 "lit/closedloop.nw"
     
 // <<Close the spatial loop by Newton's method in 200 bits>>
-#line 2444 "lit/closedloop.nw"
+#line 2474 "lit/closedloop.nw"
 Angles close(const Big& beta) const {
     Angles th;                                                      // start at the reference configuration
     for (int it = 0; it < 40; ++it) {
@@ -55,7 +55,7 @@ Angles close(const Big& beta) const {
         for (int i = 0; i < 6; ++i) A[i][6] = -g[i];
         
 // <<Solve the 200-bit Newton system by Gaussian elimination>>
-#line 2467 "lit/closedloop.nw"
+#line 2497 "lit/closedloop.nw"
 for (int k = 0; k < 6; ++k) {
     int pivot = k;
     for (int i = k + 1; i < 6; ++i) if (abs(A[pivot][k]) < abs(A[i][k])) pivot = i;
@@ -69,17 +69,17 @@ for (int k = 5; k >= 0; --k) {
     for (int j = k + 1; j < 6; ++j) A[k][6] = A[k][6] - A[k][j] * A[j][6];
     A[k][6] = A[k][6] / A[k][k];
 }
-#line 2458 "lit/closedloop.nw"
+#line 2488 "lit/closedloop.nw"
         Big largest(0.0);
         for (int i = 0; i < 6; ++i) { th[i] = th[i] + A[i][6]; if (largest < abs(A[i][6])) largest = abs(A[i][6]); }
         if (cmp(largest, 1e-50) < 0) return th;
     }
     throw std::runtime_error("SpatialFourBarReference: Newton's method did not converge");
 }
-#line 2411 "lit/closedloop.nw"
+#line 2441 "lit/closedloop.nw"
     
 // <<Hand the bodies of the closed loop to the Lagrange reference>>
-#line 2487 "lit/closedloop.nw"
+#line 2517 "lit/closedloop.nw"
 static BMat diag(const char* a, const char* b, const char* c) {
     BMat I;
     for (int i = 0; i < 3; ++i) for (int j = 0; j < 3; ++j) I[i][j] = Big(0.0);
@@ -105,6 +105,6 @@ LagrangeModel model() const {
                         [P](const Q& q) { return P(q).R8; }});
     return m;
 }
-#line 2412 "lit/closedloop.nw"
+#line 2442 "lit/closedloop.nw"
 };
 }  // namespace verimob::test

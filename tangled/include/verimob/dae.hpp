@@ -17,13 +17,13 @@
 
 namespace verimob {
 // <<Declare the error of a DAE>>
-#line 170 "lit/dae.nw"
+#line 171 "lit/dae.nw"
 class DaeError : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
 };
 // <<Define the accessor of a jet at a point>>
-#line 183 "lit/dae.nw"
+#line 184 "lit/dae.nw"
 template <class S> class PointJet {
 public:
     PointJet() = default;
@@ -46,7 +46,7 @@ private:
     std::vector<std::vector<S>> v_;
 };
 // <<Define the concept of a DAE>>
-#line 211 "lit/dae.nw"
+#line 212 "lit/dae.nw"
 template <class D>
 concept Dae = requires(const D& d, const double& t, const PointJet<double>& x, std::vector<double>& f) {
     { d.size() } -> std::convertible_to<int>;
@@ -55,7 +55,7 @@ concept Dae = requires(const D& d, const double& t, const PointJet<double>& x, s
     d.residual(t, x, f);
 };
 // <<Evaluate the residual of a DAE at a point>>
-#line 227 "lit/dae.nw"
+#line 228 "lit/dae.nw"
 template <Dae D> void check_dae_size(const D& dae, const char* who) {
     const int n = dae.size();
     if (n < 1) throw DaeError(std::string(who) + ": DAE '" + dae.name() + "' has " + std::to_string(n) + " equations");
@@ -87,12 +87,12 @@ template <Dae D> std::vector<double> evaluate_residual(const D& dae, double t, c
     return f;
 }
 // <<Hold the offsets of a DAE>>
-#line 269 "lit/dae.nw"
+#line 270 "lit/dae.nw"
 struct DaeOffsets {
     std::vector<int> c, d;     // equation i is differentiated c_i times; x_j is needed to order d_j
 };
 // <<Compute the system Jacobian at a point>>
-#line 291 "lit/dae.nw"
+#line 292 "lit/dae.nw"
 template <Dae D>
 Eigen::MatrixXd system_jacobian(const D& dae, double t, const PointJet<double>& x, const DaeOffsets& o) {
     check_dae_size(dae, "verimob::system_jacobian");
@@ -103,7 +103,7 @@ Eigen::MatrixXd system_jacobian(const D& dae, double t, const PointJet<double>& 
                        std::to_string(o.c.size()) + " and " + std::to_string(o.d.size()));
     
 // <<Number the directions of the system Jacobian>>
-#line 312 "lit/dae.nw"
+#line 313 "lit/dae.nw"
 std::map<std::pair<int, int>, int> direction;                 // (j, r) -> direction
 for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) {
@@ -112,10 +112,10 @@ for (int i = 0; i < n; ++i)
     }
 int dirs = 0;
 for (auto& [key, k] : direction) k = dirs++;
-#line 300 "lit/dae.nw"
+#line 301 "lit/dae.nw"
     
 // <<Seed a jet of gradient variables and evaluate the residual>>
-#line 323 "lit/dae.nw"
+#line 324 "lit/dae.nw"
 std::vector<std::vector<F<double>>> seeded(static_cast<std::size_t>(n));
 for (int j = 0; j < n; ++j) {
     if (static_cast<int>(x.values()[static_cast<std::size_t>(j)].size()) < o.d[j] + 1)
@@ -133,7 +133,7 @@ try {
     throw DaeError("verimob::system_jacobian: the residual of DAE '" + dae.name() + "' failed at t = " +
                    detail::decimal(t) + ": " + e.what());
 }
-#line 301 "lit/dae.nw"
+#line 302 "lit/dae.nw"
     Eigen::MatrixXd J = Eigen::MatrixXd::Zero(n, n);
     for (int i = 0; i < n; ++i)
         for (int j = 0; j < n; ++j) {
@@ -143,7 +143,7 @@ try {
     return J;
 }
 // <<Define the concept of a mechanical DAE>>
-#line 364 "lit/dae.nw"
+#line 365 "lit/dae.nw"
 template <class M>
 concept MechanicalDae = requires(const M& m, const double& t, const VectorX<double>& q, VectorX<double>& v,
                                  MatrixX<double>& A) {
@@ -157,7 +157,7 @@ concept MechanicalDae = requires(const M& m, const double& t, const VectorX<doub
     m.constraint_jacobian(t, q, A);
 };
 // <<Write a mechanical DAE as residual code>>
-#line 379 "lit/dae.nw"
+#line 380 "lit/dae.nw"
 template <MechanicalDae M> class MechanicalDaeResidual {
 public:
     explicit MechanicalDaeResidual(M m) : m_(std::move(m)) {}
@@ -190,12 +190,26 @@ public:
 private:
     M m_;
 };
+// <<Declare the stabilisation of the underlying ODE>>
+#line 625 "lit/dae.nw"
+struct ConstraintStabilisation {                  // g'' + damping g' + stiffness g = 0
+    double damping = 0.0, stiffness = 0.0;        // zero: the plain underlying ODE, g'' = 0
+    static ConstraintStabilisation critical(double alpha) { return {2 * alpha, alpha * alpha}; }
+    bool active() const { return damping != 0.0 || stiffness != 0.0; }
+};
+inline ConstraintStabilisation check_stabilisation(const ConstraintStabilisation& s) {
+    if (!(std::isfinite(s.damping) && s.damping >= 0.0 && std::isfinite(s.stiffness) && s.stiffness >= 0.0))
+        throw DaeError("verimob::UnderlyingOde: the stabilisation needs finite damping and stiffness >= 0, got " +
+                       detail::decimal(s.damping) + " and " + detail::decimal(s.stiffness));
+    return s;
+}
 // <<Define the underlying ODE of a mechanical DAE>>
-#line 526 "lit/dae.nw"
+#line 528 "lit/dae.nw"
 template <MechanicalDae Model> class UnderlyingOde {
 public:
-    explicit UnderlyingOde(Model m) : m_(std::move(m)) {}
+    explicit UnderlyingOde(Model m, ConstraintStabilisation s = {}) : m_(std::move(m)), s_(check_stabilisation(s)) {}
     const Model& mechanical() const { return m_; }
+    const ConstraintStabilisation& stabilisation() const { return s_; }
     int size() const { return 2 * m_.positions(); }
     std::vector<std::string> names() const {            // q, then the velocities q_dot
         std::vector<std::string> n = m_.position_names();
@@ -215,7 +229,7 @@ public:
     }
     
 // <<Evaluate the invariants of the underlying ODE>>
-#line 561 "lit/dae.nw"
+#line 565 "lit/dae.nw"
 template <class U> VectorX<U> invariants(const VectorX<U>& x, const U& t) const {   // (g, g_dot)
     check_state(x);
     const int nq = m_.positions(), nc = m_.constraints();
@@ -228,10 +242,10 @@ template <class U> VectorX<U> invariants(const VectorX<U>& x, const U& t) const 
     }
     return r;
 }
-#line 548 "lit/dae.nw"
+#line 551 "lit/dae.nw"
     
 // <<Solve the augmented system for accelerations and multipliers>>
-#line 489 "lit/dae.nw"
+#line 490 "lit/dae.nw"
 template <class U>
 void accelerations(const VectorX<U>& x, const U& t, VectorX<U>& a, VectorX<U>& lambda) const {
     const int nq = m_.positions(), nc = m_.constraints();
@@ -251,6 +265,12 @@ void accelerations(const VectorX<U>& x, const U& t, VectorX<U>& a, VectorX<U>& l
     K.bottomLeftCorner(nc, nq) = G;
     b.head(nq) = f;
     for (int k = 0; k < nc; ++k) b(nq + k) = -g(k).d(0).d(0);          // -gamma
+    
+// <<Add the stabilisation terms to the constraint rows>>
+#line 642 "lit/dae.nw"
+if (s_.active())
+    for (int k = 0; k < nc; ++k) b(nq + k) -= U(s_.damping) * g(k).x().d(0) + U(s_.stiffness) * g(k).x().x();
+#line 510 "lit/dae.nw"
     VectorX<U> y;
     try {
         y = solve_preconditioned(K, b, "verimob::UnderlyingOde", "system matrix [M G^T; G 0]");
@@ -261,11 +281,11 @@ void accelerations(const VectorX<U>& x, const U& t, VectorX<U>& a, VectorX<U>& l
     a = y.head(nq);
     lambda = y.tail(nc);
 }
-#line 549 "lit/dae.nw"
+#line 552 "lit/dae.nw"
 private:
     
 // <<Seed the constraint along the velocity twice>>
-#line 458 "lit/dae.nw"
+#line 459 "lit/dae.nw"
 template <class U>
 void jet_of_constraint(const U& t, const VectorX<U>& q, const VectorX<U>& v, VectorX<F<F<U>>>& g) const {
     using D = F<U>;
@@ -286,20 +306,21 @@ void jet_of_constraint(const U& t, const VectorX<U>& q, const VectorX<U>& v, Vec
         throw DaeError("verimob::UnderlyingOde: the constraint of '" + m_.name() + "' returned " +
                        std::to_string(g.size()) + " values, it declares " + std::to_string(m_.constraints()));
 }
-#line 551 "lit/dae.nw"
+#line 554 "lit/dae.nw"
     template <class U> void check_state(const VectorX<U>& x) const {
         if (x.size() != size())
             throw DaeError("verimob::UnderlyingOde: the state of '" + m_.name() + "' has " +
                            std::to_string(x.size()) + " entries, expected 2 x " + std::to_string(m_.positions()));
     }
     Model m_;
+    ConstraintStabilisation s_;
 };
 // <<Hold the published values of a test-set problem>>
-#line 583 "lit/dae.nw"
+#line 654 "lit/dae.nw"
 struct TestSetValues {
     double t_end = 0.0;
     Eigen::VectorXd q0, v0, a0, lambda0;         // consistent initial values
     Eigen::VectorXd q, v, lambda;                // the reference solution at t_end
 };
-#line 162 "lit/dae.nw"
+#line 163 "lit/dae.nw"
 }  // namespace verimob

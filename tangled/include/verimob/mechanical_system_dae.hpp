@@ -1,5 +1,5 @@
 // Tangled from lit/dae.nw by notangle; do not edit: edit lit/dae.nw and run make tangle.
-#line 623 "lit/dae.nw"
+#line 694 "lit/dae.nw"
 // verimob/mechanical_system_dae.hpp — the equations of motion of a closed loop as a DAE:
 // MechanicalSystemDAE (TMoMechanicalSystemDAE) and the family of DAE models (lit/dae.nw).
 #pragma once
@@ -12,7 +12,7 @@
 
 namespace verimob {
 // <<Define the element that applies the chord multipliers>>
-#line 642 "lit/dae.nw"
+#line 713 "lit/dae.nw"
 template <class T> class ChordMultiplierElement final : public Element<T> {
 public:
     explicit ChordMultiplierElement(ChordList<T> chords) : chords_(std::move(chords)) {
@@ -36,7 +36,7 @@ private:
     std::vector<LinearVariable<T>> multipliers_;
 };
 // <<Define the element that applies the chord multipliers>>
-#line 667 "lit/dae.nw"
+#line 738 "lit/dae.nw"
 template <class T>
 void ChordMultiplierElement<T>::force(Workspace<T>& ws, const Slots& s, const Pass<T>& pass) const {
     if (!pass.applied_forces) return;
@@ -54,7 +54,7 @@ void ChordMultiplierElement<T>::force(Workspace<T>& ws, const Slots& s, const Pa
     }
 }
 // <<Define the mechanical system in DAE form>>
-#line 696 "lit/dae.nw"
+#line 767 "lit/dae.nw"
 template <class T> class MechanicalSystemDAE {
 public:
     MechanicalSystemDAE(VariableList<T> q, MapChain<T> chain, ChordList<T> chords, Frame<T> base, Axis up,
@@ -73,7 +73,7 @@ public:
     const MechanicalSystem<T>& system() const { return system_; }
     const ChordList<T>& chords() const { return chords_; }
 // <<Evaluate the pieces of the mechanical form through the chain>>
-#line 756 "lit/dae.nw"
+#line 827 "lit/dae.nw"
 void mass_matrix(const VectorX<T>& q, MatrixX<T>& M) const { M = system_.mass_matrix(q); }
 void forces(const T& t, const VectorX<T>& q, const VectorX<T>& v, VectorX<T>& f) const {
     f = system_.generalized_forces(q, v, t);
@@ -109,7 +109,7 @@ void gaps(const Workspace<T>& ws, VectorX<T>& g) const {
     }
 }
 // <<Evaluate the DAE residual in one dynamic pass>>
-#line 798 "lit/dae.nw"
+#line 869 "lit/dae.nw"
 template <class X> void residual(const T& t, const X& x, std::vector<T>& f) const {
     const int nq = positions(), nc = constraints();
     VectorX<T> q(nq), qd(nq), qdd(nq), g;
@@ -121,10 +121,10 @@ template <class X> void residual(const T& t, const X& x, std::vector<T>& f) cons
     for (int i = 0; i < nq; ++i) f[static_cast<std::size_t>(i)] = r(i);
     for (int k = 0; k < nc; ++k) f[static_cast<std::size_t>(nq + k)] = g(k);
 }
-#line 715 "lit/dae.nw"
+#line 786 "lit/dae.nw"
 private:
 // <<Check the chords and extend the chain by the multipliers>>
-#line 724 "lit/dae.nw"
+#line 795 "lit/dae.nw"
 static ChordList<T> checked(ChordList<T> chords, std::size_t coordinates) {
     const std::string who = "verimob::MechanicalSystemDAE";
     if (chords.size() == 0)
@@ -148,13 +148,13 @@ MechanicalSystem<T> build(VariableList<T> q, MapChain<T> chain, Frame<T> base, A
                              e.what());
     }
 }
-#line 717 "lit/dae.nw"
+#line 788 "lit/dae.nw"
     ChordList<T> chords_;
     std::shared_ptr<ChordMultiplierElement<T>> load_;
     MechanicalSystem<T> system_;
 };
 // <<Define a family of DAE models over every arithmetic>>
-#line 823 "lit/dae.nw"
+#line 894 "lit/dae.nw"
 template <template <class> class Model, class Params> class DaeFamily {
 public:
     explicit DaeFamily(Params p = Params{}) : params_(std::move(p)), cache_(std::make_shared<ModelCache>()) {}
@@ -188,8 +188,8 @@ private:
     std::shared_ptr<ModelCache> cache_;
 };
 // <<Give the DAE formulation MOBILE's names>>
-#line 858 "lit/dae.nw"
+#line 929 "lit/dae.nw"
 template <class T> using TMoMechanicalSystemDAE = MechanicalSystemDAE<T>;
 using MoMechanicalSystemDAE = MechanicalSystemDAE<double>;
-#line 638 "lit/dae.nw"
+#line 709 "lit/dae.nw"
 }  // namespace verimob

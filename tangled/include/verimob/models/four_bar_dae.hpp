@@ -1,5 +1,5 @@
 // Tangled from lit/dae.nw by notangle; do not edit: edit lit/dae.nw and run make tangle.
-#line 905 "lit/dae.nw"
+#line 976 "lit/dae.nw"
 // verimob/models/four_bar_dae.hpp — the planar four-bar of the paper's Fig. 13 as a DAE (lit/dae.nw).
 #pragma once
 #include "verimob/mechanical_system_dae.hpp"
@@ -7,7 +7,7 @@
 
 namespace verimob {
 // <<Build the planar four-bar of Fig. 13 as a DAE>>
-#line 874 "lit/dae.nw"
+#line 945 "lit/dae.nw"
 template <class t> TMoMechanicalSystemDAE<t> four_bar_dae(const FourBarParams& data) {
     const auto c = [](const Interval& v) { return param_cast<t>(v); };
     TMoFrame<t> K0("K0"), K1("K1"), K2("K2"), K3("K3"), K4("K4"), K5("K5");
@@ -36,5 +36,5 @@ template <class t> struct FourBarDae {
     const TMoMechanicalSystemDAE<t> system;
 };
 using FourBarDaeModel = DaeFamily<FourBarDae, FourBarParams>;
-#line 912 "lit/dae.nw"
+#line 983 "lit/dae.nw"
 }  // namespace verimob

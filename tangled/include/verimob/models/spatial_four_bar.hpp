@@ -1,5 +1,5 @@
 // Tangled from lit/closedloop.nw by notangle; do not edit: edit lit/closedloop.nw and run make tangle.
-#line 1741 "lit/closedloop.nw"
+#line 1770 "lit/closedloop.nw"
 // verimob/models/spatial_four_bar.hpp — the spatial four-bar of the paper's Fig. 11 (lit/closedloop.nw).
 #pragma once
 #include "verimob/closed_loop.hpp"
@@ -15,9 +15,28 @@ struct SpatialFourBarParams {
     Interval g{"9.81"};
     NonlinearMethod method = NonlinearMethod::Krawczyk;
 };
+// <<Make the chord group of the spatial four-bar>>
+#line 1746 "lit/closedloop.nw"
+template <class t> struct SpatialFourBarParts;
+template <class t> TMoChordList<t> spatial_four_bar_chords(const SpatialFourBarParts<t>& e) {
+    TMoChord3DPosition<t> pos(e.K7, e.K10);
+    TMoChordPlanePlane<t> xy(e.K7, e.K10, xAxis, yAxis), xz(e.K7, e.K10, xAxis, zAxis), yz(e.K7, e.K10, yAxis, zAxis);
+    TMoChordList<t> core;
+    core << pos << xy << xz << yz;
+    return core;
+}
 // <<Build the spatial four-bar of Fig. 11>>
 #line 1691 "lit/closedloop.nw"
-template <class t> TMoMechanicalSystem<t> spatial_four_bar(const SpatialFourBarParams& p, bool closed = true) {
+template <class t> struct SpatialFourBarParts {    // the elements of Fig. 11, alive while a builder runs
+    TMoFrame<t>&K0, &K7, &K10;
+    TMoAngularVariable<t>&beta, &th2, &th3, &th4, &th5, &th6, &th7;
+    TMoElementaryJoint<t>&R1, &R2;
+    TMoRigidLink<t>&link_1, &base, &coupler_a, &link_2, &coupler_b;
+    TMoSphericalJoint<t>& S1;
+    TMoDoubleRevoluteJoint<t>& R3R4;
+    TMoMassElement<t>&body1, &body_a, &body_b, &body2;
+};
+template <class t, class Assemble> auto with_spatial_four_bar_parts(const SpatialFourBarParams& p, Assemble assemble) {
     const auto c = [](const Interval& v) { return param_cast<t>(v); };
     const auto vec = [&](const Interval& x, const Interval& y, const Interval& z) { return TMoVector<t>(c(x), c(y), c(z)); };
     const auto diag = [&](const char* a, const char* b, const char* d) {
@@ -38,34 +57,37 @@ template <class t> TMoMechanicalSystem<t> spatial_four_bar(const SpatialFourBarP
     TMoMassElement<t> body_a(K3, c(p.m_coupler), vec(p.coupler_a / 2.0, 0.0, 0.0), diag("1e-4", "0.01", "0.01"));
     TMoMassElement<t> body_b(K8, c(p.m_coupler), vec(-p.coupler_b / 2.0, 0.0, 0.0), diag("1e-4", "0.01", "0.01"));
     TMoMassElement<t> body2(K4, c(p.m_link2), vec(0.0, 0.0, p.rocker / 2.0), diag("0.012", "0.012", "1e-4"));
-    TMoMapChain<t> dChain;
-    dChain << S1 << coupler_a << R2 << link_2 << R3R4 << coupler_b;
-    TMoVariableList<t> q;
-    q << beta;
-    TMoMapChain<t> chain;
-    chain << R1 << link_1 << body1 << base;
-    
+    return assemble(SpatialFourBarParts<t>{K0, K7, K10, beta, th2, th3, th4, th5, th6, th7, R1, R2, link_1, base,
+                                           coupler_a, link_2, coupler_b, S1, R3R4, body1, body_a, body_b, body2});
+}
+template <class t> TMoMechanicalSystem<t> spatial_four_bar(const SpatialFourBarParams& p, bool closed = true) {
+    return with_spatial_four_bar_parts<t>(p, [&](SpatialFourBarParts<t> e) {
+        TMoMapChain<t> dChain;
+        dChain << e.S1 << e.coupler_a << e.R2 << e.link_2 << e.R3R4 << e.coupler_b;
+        TMoVariableList<t> q;
+        q << e.beta;
+        TMoMapChain<t> chain;
+        chain << e.R1 << e.link_1 << e.body1 << e.base;
+        
 // <<Close the spatial four-bar with the paper's chord group, or leave it open>>
-#line 1725 "lit/closedloop.nw"
+#line 1757 "lit/closedloop.nw"
 if (closed) {
-    TMoChord3DPosition<t> pos(K7, K10);
-    TMoChordPlanePlane<t> xy(K7, K10, xAxis, yAxis), xz(K7, K10, xAxis, zAxis), yz(K7, K10, yAxis, zAxis);
-    TMoChordList<t> core;
-    core << pos << xy << xz << yz;
+    TMoChordList<t> core = spatial_four_bar_chords(e);
     TMoVariableList<t> dependents;
-    dependents << th2 << th3 << th4 << th5 << th6 << th7;
+    dependents << e.th2 << e.th3 << e.th4 << e.th5 << e.th6 << e.th7;
     TMoImplicitConstraintSolver<t> solver(core, dependents, dChain, {}, p.method, "core");
     chain << solver;
 } else {
     chain << dChain;
-    q << th2 << th3 << th4 << th5 << th6 << th7;
+    q << e.th2 << e.th3 << e.th4 << e.th5 << e.th6 << e.th7;
 }
-#line 1719 "lit/closedloop.nw"
-    chain << body_a << body2 << body_b;
-    return TMoMechanicalSystem<t>(q, chain, K0, zAxis, c(p.g));
+#line 1733 "lit/closedloop.nw"
+        chain << e.body_a << e.body2 << e.body_b;
+        return TMoMechanicalSystem<t>(q, chain, e.K0, zAxis, param_cast<t>(p.g));
+    });
 }
 // <<Measure the closure of the open spatial four-bar>>
-#line 1759 "lit/closedloop.nw"
+#line 1789 "lit/closedloop.nw"
 struct SpatialFourBarClosure {
     SpatialFourBarParams params{};
     Interval beta{"0.5"};
@@ -84,5 +106,5 @@ struct SpatialFourBarClosure {
         return g;
     }
 };
-#line 1750 "lit/closedloop.nw"
+#line 1780 "lit/closedloop.nw"
 }  // namespace verimob
