@@ -1,5 +1,5 @@
 // Tangled from lit/verifieddae.nw by notangle; do not edit: edit lit/verifieddae.nw and run make tangle.
-#line 2579 "lit/verifieddae.nw"
+#line 2580 "lit/verifieddae.nw"
 #include "../support/prelude.hpp"
 #include <random>
 #include "verimob/idas.hpp"
@@ -8,7 +8,7 @@
 #include "verimob/verified_dae.hpp"
 namespace {
 // <<Evaluate the pendulum's closed form in 200 bits>>
-#line 1970 "lit/verifieddae.nw"
+#line 1971 "lit/verifieddae.nw"
 struct PendulumState { Big x, y, vx, vy, lambda; };
 struct PendulumClosedForm {
     Big g{"9.81"}, L{1.0}, k, kp, K, omega;
@@ -24,7 +24,7 @@ struct PendulumClosedForm {
     PendulumState at(double t) const {
         
 // <<Compute sn and cn by the descending Landen transformation>>
-#line 1995 "lit/verifieddae.nw"
+#line 1996 "lit/verifieddae.nw"
 const Big u = K - omega * Big(t);
 std::vector<Big> as{Big(1.0)}, cs{k};
 Big b = kp;
@@ -38,7 +38,7 @@ while (cmp(abs(cs.back()), 1e-50) > 0) {
 const int N = int(as.size()) - 1;
 Big phi = pow(Big(2.0), N) * as.back() * u;
 for (int n = N; n >= 1; --n) phi = (phi + asin(cs[std::size_t(n)] * sin(phi) / as[std::size_t(n)])) / Big(2.0);
-#line 1984 "lit/verifieddae.nw"
+#line 1985 "lit/verifieddae.nw"
         const Big theta = Big(2.0) * asin(k * sin(phi)), thetad = -(Big(2.0) * k * omega * cos(phi));
         PendulumState s{L * sin(theta), L * cos(theta), {}, {}, {}};
         s.vx = L * cos(theta) * thetad;
@@ -48,7 +48,7 @@ for (int n = N; n >= 1; --n) phi = (phi + asin(cs[std::size_t(n)] * sin(phi) / a
     }
 };
 // <<Set the pendulum up from its initial angle>>
-#line 2016 "lit/verifieddae.nw"
+#line 2017 "lit/verifieddae.nw"
 VerifiedDaeResult run_pendulum(const Interval& phi, const std::vector<double>& outputs, int pieces = 1,
                                bool taylor_models = false) {
     VerifiedDaeOptions o;
@@ -77,7 +77,7 @@ double max_width(const IVector& x) {
     return w;
 }
 // <<Set the pendulum up on the curve of its initial angle>>
-#line 2145 "lit/verifieddae.nw"
+#line 2146 "lit/verifieddae.nw"
 MechanicalInitialCurve pendulum_curve(const Interval& phi, int order) {
     const TaylorModel theta = TaylorModel::variable(order, 2, 0, phi), zero = TaylorModel::constant(order, 2, Interval(0.0));
     MechanicalInitialCurve c{VectorX<TaylorModel>(2), VectorX<TaylorModel>(2), {true, false}, {true, false}};
@@ -92,7 +92,7 @@ VerifiedDaeResult run_pendulum_curve(const Interval& phi, const std::vector<doub
     return solver.integrate_with_taylor_models(pendulum_curve(phi, o.taylor_models.order), 0.0, outputs.back());
 }
 // <<Check seeded angles of the uncertain interval against their closed forms>>
-#line 2075 "lit/verifieddae.nw"
+#line 2076 "lit/verifieddae.nw"
 void check_sampled_angles(const VerifiedDaeResult& r, const Interval& Phi, int draws, unsigned seed) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> pick(Phi.lower(), Phi.upper());
@@ -107,7 +107,7 @@ void check_sampled_angles(const VerifiedDaeResult& r, const Interval& Phi, int d
     }
 }
 // <<Define mechanical DAEs that the integrator must refuse>>
-#line 2341 "lit/verifieddae.nw"
+#line 2342 "lit/verifieddae.nw"
 CartesianPendulum without_length() {
     CartesianPendulum p;
     p.length = Interval(0.0);
@@ -131,7 +131,7 @@ template <class M> VerifiedDaeResult run_from(const M& m, double x, double y) {
     return VerifiedDaeIntegrator<M>(m, o).integrate(x0, 0.0, 1.0);
 }
 // <<Evaluate the four-bar in minimal coordinates by Freudenstein's relation in 200 bits>>
-#line 2437 "lit/verifieddae.nw"
+#line 2438 "lit/verifieddae.nw"
 using BigState = std::vector<Big>;
 struct FreudensteinFourBar {
     Big l1{1.0}, l2{1.0}, a{1.0}, coupler{"1.2"}, m1{1.0}, m2{1.0}, g{"9.81"};
@@ -153,7 +153,7 @@ struct FreudensteinFourBar {
     }
     
 // <<Write Lagrange's equation and the full state of the four-bar in 200 bits>>
-#line 2461 "lit/verifieddae.nw"
+#line 2462 "lit/verifieddae.nw"
 BigState rhs(const BigState& y) const {                // y = (phi1, phi1')
     const Closure c = closure(y[0]);
     const Big M = m1 * l1 * l1 + m2 * l2 * l2 * c.d1 * c.d1, dM = Big(2.0) * m2 * l2 * l2 * c.d1 * c.d2;
@@ -170,10 +170,10 @@ State state(const BigState& y) const {
     const Big r1 = m1 * l1 * l1 * acc1 + m1 * g * l1 * s1, r2 = m2 * l2 * l2 * acc2 + m2 * g * l2 * s2;
     return {y[0], c.p2, y[1], c.d1 * y[1], -((G1 * r1 + G2 * r2) / (G1 * G1 + G2 * G2))};
 }
-#line 2457 "lit/verifieddae.nw"
+#line 2458 "lit/verifieddae.nw"
 };
 // <<Integrate by Gragg's extrapolated midpoint rule in 200 bits>>
-#line 2495 "lit/verifieddae.nw"
+#line 2496 "lit/verifieddae.nw"
 template <class Rhs> BigState gragg_midpoint(const Rhs& f, const BigState& y, const Big& H, int n) {
     const Big h = H / Big(double(n)), two_h = Big(2.0) * h;
     BigState previous = y, current = y;
@@ -212,10 +212,10 @@ std::vector<BigState> trajectory(const Rhs& f, BigState y, const std::vector<dou
     }
     return at;
 }
-#line 2593 "lit/verifieddae.nw"
+#line 2594 "lit/verifieddae.nw"
 }  // namespace
 // <<Test the pendulum over ten periods with point data>>
-#line 2052 "lit/verifieddae.nw"
+#line 2053 "lit/verifieddae.nw"
 TEST_CASE("the verified DAE integrator holds the pendulum's closed form over ten periods", "[verifieddae][integrator]") {
     const double phi0 = 1.0;
     const PendulumClosedForm exact(phi0);
@@ -233,7 +233,7 @@ TEST_CASE("the verified DAE integrator holds the pendulum's closed form over ten
     CHECK(max_width(r.at(t[3]).state) <= 1e-10);
 }
 // <<Test a seeded campaign over the uncertain angle>>
-#line 2096 "lit/verifieddae.nw"
+#line 2097 "lit/verifieddae.nw"
 TEST_CASE("a seeded campaign over phi0 +- 1e-3 stays inside the enclosures", "[verifieddae][campaign]") {
     const double phi0 = 1.0;
     const Interval Phi(phi0 - 1e-3, phi0 + 1e-3);
@@ -244,7 +244,7 @@ TEST_CASE("a seeded campaign over phi0 +- 1e-3 stays inside the enclosures", "[v
     check_sampled_angles(r, Phi, 24, 20261220);
 }
 // <<Test the Taylor-model route over the uncertain angle as one box>>
-#line 2112 "lit/verifieddae.nw"
+#line 2113 "lit/verifieddae.nw"
 TEST_CASE("the Taylor-model route holds the pendulum over phi0 +- 1e-3 without splitting", "[verifieddae][campaign]") {
     const double phi0 = 1.0;
     const Interval Phi(phi0 - 1e-3, phi0 + 1e-3);
@@ -256,7 +256,7 @@ TEST_CASE("the Taylor-model route holds the pendulum over phi0 +- 1e-3 without s
     check_sampled_angles(r, Phi, 8, 20261224);
 }
 // <<Test the Taylor-model route from the curve of the uncertain angle>>
-#line 2161 "lit/verifieddae.nw"
+#line 2162 "lit/verifieddae.nw"
 TEST_CASE("the Taylor-model route from the curve holds the pendulum over phi0 +- 1e-3, tightly", "[verifieddae][campaign][curve]") {
     const double phi0 = 1.0;
     const Interval Phi(phi0 - 1e-3, phi0 + 1e-3);
@@ -295,7 +295,7 @@ TEST_CASE("the Taylor-model route from the curve holds the pendulum over phi0 +-
     }
 }
 // <<Test the bad input of the verified integrator>>
-#line 2366 "lit/verifieddae.nw"
+#line 2367 "lit/verifieddae.nw"
 TEST_CASE("the verified DAE integrator names inconsistent, structurally bad and singular input", "[verifieddae][bad]") {
     const VerifiedDaeResult far = run_from(CartesianPendulum{}, 1.5, 0.5);
     CHECK(far.status == VerifiedDaeStatus::InconsistentInitialSet);
@@ -320,7 +320,7 @@ TEST_CASE("the verified DAE integrator names inconsistent, structurally bad and 
                       Contains("output time 2"));
 }
 // <<Test the bad input of the curve route>>
-#line 2207 "lit/verifieddae.nw"
+#line 2208 "lit/verifieddae.nw"
 TEST_CASE("initial curves that do not fit are refused", "[verifieddae][bad][curve]") {
     const Interval Phi(1.0 - 1e-3, 1.0 + 1e-3);
     VerifiedDaeOptions o;
@@ -344,7 +344,7 @@ TEST_CASE("initial curves that do not fit are refused", "[verifieddae][bad][curv
     CHECK(r.outputs.empty());
 }
 // <<Test the stabilised underlying ODE against the closed form of its residual>>
-#line 2253 "lit/verifieddae.nw"
+#line 2254 "lit/verifieddae.nw"
 TEST_CASE("the stabilised underlying ODE damps the constraint as its closed form says", "[verifieddae][stabilisation]") {
     const Interval h0(0.0009765625), hd0(1.015625), alpha(1.5);
     IVector x0(4);
@@ -377,7 +377,7 @@ TEST_CASE("the stabilised underlying ODE damps the constraint as its closed form
                       Contains("finite damping and stiffness >= 0"));
 }
 // <<Test the spatial four-bar's DAE route against the Taylor DAE solver>>
-#line 2298 "lit/verifieddae.nw"
+#line 2299 "lit/verifieddae.nw"
 TEST_CASE("the verified DAE route holds the spatial four-bar's motion by the Taylor DAE solver", "[verifieddae][spatial]") {
     const SpatialFourBarDaeModel model;
     VerifiedDaeOptions o;
@@ -407,7 +407,7 @@ TEST_CASE("the verified DAE route holds the spatial four-bar's motion by the Tay
         }
 }
 // <<Test the four-bar's DAE route against Freudenstein's relation>>
-#line 2544 "lit/verifieddae.nw"
+#line 2545 "lit/verifieddae.nw"
 TEST_CASE("the verified DAE route holds the four-bar's motion by Freudenstein's relation in 200 bits",
           "[verifieddae][four-bar]") {
     const FreudensteinFourBar ref;

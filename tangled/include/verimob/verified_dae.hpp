@@ -550,7 +550,7 @@ inline const char* to_string(VerifiedDaeStatus s) {
     return "?";
 }
 // <<Declare the options and the result of the verified DAE integrator>>
-#line 1273 "lit/verifieddae.nw"
+#line 1274 "lit/verifieddae.nw"
 struct MechanicalInitialSet {
     IVector q, v;                                // given: the set; the others: guesses
     std::vector<bool> q_given, v_given;
@@ -587,7 +587,7 @@ struct VerifiedDaeOutput {
     bool unique = false;                         // Krawczyk also proved uniqueness, in every piece
 };
 // <<Declare the result of the verified DAE integration>>
-#line 1312 "lit/verifieddae.nw"
+#line 1313 "lit/verifieddae.nw"
 struct VerifiedDaeResult {
     std::vector<std::string> names, multiplier_names;    // q, q', and lambda
     VerifiedDaeStatus status = VerifiedDaeStatus::Completed;
@@ -605,7 +605,7 @@ struct VerifiedDaeResult {
     void write_csv(const std::string& path) const;
 };
 // <<Write the outputs of a verified DAE integration as CSV>>
-#line 1336 "lit/verifieddae.nw"
+#line 1337 "lit/verifieddae.nw"
 inline void VerifiedDaeResult::write_csv(const std::string& path) const {
     std::ofstream out(path);
     if (!out) throw std::runtime_error("verimob::VerifiedDaeResult::write_csv: cannot open " + path);
@@ -628,7 +628,7 @@ inline void VerifiedDaeResult::write_csv(const std::string& path) const {
     }
 }
 // <<Define the verified DAE integrator>>
-#line 1421 "lit/verifieddae.nw"
+#line 1422 "lit/verifieddae.nw"
 template <MechanicalDae M> class VerifiedDaeIntegrator {
 public:
     explicit VerifiedDaeIntegrator(M m, VerifiedDaeOptions options = {})
@@ -637,7 +637,7 @@ public:
     const UnderlyingOde<M>& underlying_ode() const { return ode_; }
     
 // <<Integrate by Lohner's method or by Taylor models>>
-#line 1381 "lit/verifieddae.nw"
+#line 1382 "lit/verifieddae.nw"
 VerifiedDaeResult integrate(const MechanicalInitialSet& x0, double t0, double t_end) const {
     LohnerOptions lo = o_.ode;
     lo.stop_at.insert(lo.stop_at.end(), o_.outputs.begin(), o_.outputs.end());
@@ -652,7 +652,7 @@ VerifiedDaeResult integrate_with_taylor_models(const MechanicalInitialSet& x0, d
     });
 }
 // <<Integrate by Lohner's method or by Taylor models>>
-#line 1403 "lit/verifieddae.nw"
+#line 1404 "lit/verifieddae.nw"
 VerifiedDaeResult integrate_with_taylor_models(const MechanicalInitialCurve& x0, double t0, double t_end) const {
     return run(box_of_curve(x0), t0, t_end,
                [&](const IVector& proved, double a, double b, const std::vector<std::string>& names) {
@@ -668,7 +668,7 @@ VerifiedDaeResult integrate_with_taylor_models(const MechanicalInitialCurve& x0,
                    return TaylorModelIntegrator<UnderlyingOde<M>>(ode_, o_.taylor_models).integrate(start.x, a, b, names);
                });
 }
-#line 1428 "lit/verifieddae.nw"
+#line 1429 "lit/verifieddae.nw"
 private:
     template <class Solve>
     VerifiedDaeResult run(const MechanicalInitialSet& x0, double t0, double t_end, const Solve& solve) const {
@@ -676,7 +676,7 @@ private:
         VerifiedDaeResult r;
         
 // <<Check the initial set and the output times>>
-#line 1468 "lit/verifieddae.nw"
+#line 1469 "lit/verifieddae.nw"
 const int nq = dae_.mechanical().positions();
 const auto refuse = [&](const std::string& what) {
     throw std::invalid_argument("verimob::VerifiedDaeIntegrator (DAE '" + dae_.name() + "'): " + what);
@@ -688,7 +688,7 @@ if (!std::isfinite(t0) || !std::isfinite(t_end) || !(t_end > t0))
 for (std::size_t k = 0; k < o_.outputs.size(); ++k)
     if (!(o_.outputs[k] > t0 && o_.outputs[k] <= t_end) || (k > 0 && !(o_.outputs[k] > o_.outputs[k - 1])))
         refuse("output time " + detail::decimal(o_.outputs[k]) + " is not in (t0, t_end] in increasing order");
-#line 1434 "lit/verifieddae.nw"
+#line 1435 "lit/verifieddae.nw"
         r.names = ode_.names();
         const std::vector<std::string> all = dae_.variable_names();
         r.multiplier_names.assign(all.begin() + nq, all.end());
@@ -701,7 +701,7 @@ for (std::size_t k = 0; k < o_.outputs.size(); ++k)
         };
         
 // <<Check that the DAE has the offsets of the mechanical form>>
-#line 1487 "lit/verifieddae.nw"
+#line 1488 "lit/verifieddae.nw"
 DaeOffsets offsets;
 try {
     const DaeStructure s = analyse_structure(dae_, t0);
@@ -720,10 +720,10 @@ for (int i = 0; i < nq + nc; ++i)
                         std::to_string(i) + " = " + std::to_string(offsets.d[std::size_t(i)]) +
                         " are not those of the mechanical form (c = 0 and d = 2 for the positions, c = 2 and d = 0 "
                         "for the constraints and multipliers)");
-#line 1445 "lit/verifieddae.nw"
+#line 1446 "lit/verifieddae.nw"
         
 // <<Prove the consistent initial set>>
-#line 1538 "lit/verifieddae.nw"
+#line 1539 "lit/verifieddae.nw"
 const FixedComponents fixed = mask(x0, nc);
 IVector start(2 * nq);
 for (int j = 0; j < nq; ++j) {
@@ -745,10 +745,10 @@ if (!r.initial.proved()) {
     return stop(VerifiedDaeStatus::InconsistentInitialSet,
                 "no consistent initial set proved at t = " + detail::decimal(t0) + ": " + r.initial.message);
 }
-#line 1446 "lit/verifieddae.nw"
+#line 1447 "lit/verifieddae.nw"
         
 // <<Integrate the underlying ODE from the pieces of the initial set>>
-#line 1568 "lit/verifieddae.nw"
+#line 1569 "lit/verifieddae.nw"
 const auto run_piece = [&](const IVector& piece) {
     const VerifiedConsistentPoint p = verify_consistent_point(dae_, offsets, t0, guess(piece), fixed, o_.consistency);
     if (!p.proved()) return failed_piece(t0, p.message);
@@ -756,10 +756,10 @@ const auto run_piece = [&](const IVector& piece) {
 };
 r.ode = split_and_integrate(run_piece, start, t_end, o_.max_pieces, o_.initial_pieces);
 r.t_reached = r.ode.t_reached;
-#line 1447 "lit/verifieddae.nw"
+#line 1448 "lit/verifieddae.nw"
         
 // <<Contract the enclosures at the output times>>
-#line 1599 "lit/verifieddae.nw"
+#line 1600 "lit/verifieddae.nw"
 std::string failure;
 VerifiedDaeStatus status = VerifiedDaeStatus::Completed;
 if (!r.ode.pieces.empty() && r.ode.status != IvpStatus::Completed) {
@@ -784,13 +784,13 @@ for (const double t : o_.outputs) {
 if (status != VerifiedDaeStatus::Completed) return stop(status, failure);
 r.message = "completed: verified to t = " + detail::decimal(t_end) + " from " + std::to_string(r.ode.pieces.size()) +
             " piece(s), " + std::to_string(r.outputs.size()) + " outputs contracted onto the manifold";
-#line 1448 "lit/verifieddae.nw"
+#line 1449 "lit/verifieddae.nw"
         r.cpu_seconds = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
         return r;
     }
     
 // <<Make the jet guess and the mask of the given components>>
-#line 1512 "lit/verifieddae.nw"
+#line 1513 "lit/verifieddae.nw"
 std::vector<std::vector<Interval>> guess(const IVector& x) const {
     const int nq = dae_.mechanical().positions(), nc = dae_.mechanical().constraints();
     std::vector<std::vector<Interval>> jet(std::size_t(nq + nc));
@@ -808,10 +808,10 @@ static IVector state_of(const VerifiedConsistentPoint& p, int nq) {
     for (int j = 0; j < nq; ++j) { x(j) = p(j, 0); x(nq + j) = p(j, 1); }
     return x;
 }
-#line 1452 "lit/verifieddae.nw"
+#line 1453 "lit/verifieddae.nw"
     
 // <<Report a piece whose consistent initialisation fails>>
-#line 1581 "lit/verifieddae.nw"
+#line 1582 "lit/verifieddae.nw"
 static constexpr const char* piece_failed = "the consistent initialisation of a piece fails: ";
 static IvpResult failed_piece(double t0, const std::string& why) {
     IvpResult failed;
@@ -820,10 +820,10 @@ static IvpResult failed_piece(double t0, const std::string& why) {
     failed.message = piece_failed + why;
     return failed;
 }
-#line 1453 "lit/verifieddae.nw"
+#line 1454 "lit/verifieddae.nw"
     
 // <<Check the initial curve and make its box>>
-#line 1792 "lit/verifieddae.nw"
+#line 1793 "lit/verifieddae.nw"
 MechanicalInitialSet box_of_curve(const MechanicalInitialCurve& c) const {
     const int nq = dae_.mechanical().positions(), nc = dae_.mechanical().constraints();
     const auto refuse = [&](const std::string& what) {
@@ -840,7 +840,7 @@ MechanicalInitialSet box_of_curve(const MechanicalInitialCurve& c) const {
                std::to_string(determined(c.v_given)));
     
 // <<Make the box of the initial curve from its models>>
-#line 1816 "lit/verifieddae.nw"
+#line 1817 "lit/verifieddae.nw"
 MechanicalInitialSet box{IVector(nq), IVector(nq), c.q_given, c.v_given};
 for (int j = 0; j < 2 * nq; ++j) {
     const TaylorModel& m = j < nq ? c.q(j) : c.v(j - nq);
@@ -851,12 +851,12 @@ for (int j = 0; j < 2 * nq; ++j) {
     (j < nq ? box.q(j) : box.v(j - nq)) = m.range();
 }
 return box;
-#line 1807 "lit/verifieddae.nw"
+#line 1808 "lit/verifieddae.nw"
 }
-#line 1454 "lit/verifieddae.nw"
+#line 1455 "lit/verifieddae.nw"
     
 // <<Prove Taylor models of the consistent states along the initial curve>>
-#line 1829 "lit/verifieddae.nw"
+#line 1830 "lit/verifieddae.nw"
 struct CurveStart { VectorX<TaylorModel> x; std::string failure; };
 CurveStart consistent_curve(const MechanicalInitialCurve& c, const IVector& proved, double t0) const {
     const detail::IeeeScope ieee;
@@ -882,7 +882,7 @@ CurveStart consistent_curve(const MechanicalInitialCurve& c, const IVector& prov
         z(k) = TaylorModel::polynomial(order, vars, x(D[std::size_t(k)]).coefficients());
     
 // <<Approximate the determined components by Newton's method in Taylor models>>
-#line 1858 "lit/verifieddae.nw"
+#line 1859 "lit/verifieddae.nw"
 Eigen::MatrixXd C(m, m);
 {
     const MatrixX<TaylorModel> J = value_and_jacobian(residual, z).second;
@@ -903,10 +903,10 @@ for (int iteration = 0; iteration < 12; ++iteration) {
     for (Eigen::Index i = 0; i < m; ++i)
         z(i) = TaylorModel::polynomial(order, vars, (z(i) - apply_C(H, i)).coefficients());
 }
-#line 1853 "lit/verifieddae.nw"
+#line 1854 "lit/verifieddae.nw"
     
 // <<Enclose the determined components along the curve by Krawczyk's operator>>
-#line 1881 "lit/verifieddae.nw"
+#line 1882 "lit/verifieddae.nw"
 IVector E(m);
 for (Eigen::Index i = 0; i < m; ++i) {
     const Interval box = proved(D[std::size_t(i)]), along = bound_ldb(z(i), 4);
@@ -924,7 +924,7 @@ for (int sweep = 0; sweep < 20; ++sweep) {
     IVector B(m);
     
 // <<Bound Krawczyk's operator in Taylor models over the tube>>
-#line 1911 "lit/verifieddae.nw"
+#line 1912 "lit/verifieddae.nw"
 const MatrixX<TaylorModel> J = value_and_jacobian(residual, Z).second;
 for (Eigen::Index i = 0; i < m; ++i) {
     TaylorModel k = -CH(i);                              // K_i - z_i
@@ -935,10 +935,10 @@ for (Eigen::Index i = 0; i < m; ++i) {
     }
     B(i) = k.range();
 }
-#line 1897 "lit/verifieddae.nw"
+#line 1898 "lit/verifieddae.nw"
     
 // <<Intersect the tube with Krawczyk's image>>
-#line 1928 "lit/verifieddae.nw"
+#line 1929 "lit/verifieddae.nw"
 bool shrunk = false;
 for (Eigen::Index i = 0; i < m; ++i) {
     const std::optional<Interval> both = intersect(E(i), B(i));
@@ -947,19 +947,19 @@ for (Eigen::Index i = 0; i < m; ++i) {
     shrunk = shrunk || width(*both) < 0.5 * width(E(i));
     E(i) = *both;
 }
-#line 1898 "lit/verifieddae.nw"
+#line 1899 "lit/verifieddae.nw"
     if (!shrunk) break;
 }
 VectorX<TaylorModel> start = x;
 for (Eigen::Index k = 0; k < m; ++k)
     start(D[std::size_t(k)]) = TaylorModel::polynomial(order, vars, z(k).coefficients(), E(k));
 return {start, ""};
-#line 1854 "lit/verifieddae.nw"
+#line 1855 "lit/verifieddae.nw"
 }
-#line 1455 "lit/verifieddae.nw"
+#line 1456 "lit/verifieddae.nw"
     
 // <<Contract one enclosure onto the manifold>>
-#line 1638 "lit/verifieddae.nw"
+#line 1639 "lit/verifieddae.nw"
 VerifiedDaeOutput contract(const IVector& X, const DaeOffsets& o, double t) const {
     const int nq = dae_.mechanical().positions(), nc = dae_.mechanical().constraints();
     IVector dx, L;
@@ -973,7 +973,7 @@ VerifiedDaeOutput contract(const IVector& X, const DaeOffsets& o, double t) cons
     }
     
 // <<Choose the dependent positions by a column-pivoted QR of G>>
-#line 1661 "lit/verifieddae.nw"
+#line 1662 "lit/verifieddae.nw"
 Eigen::VectorXd qm(nq);
 for (int j = 0; j < nq; ++j) qm(j) = mid(X(j));
 Eigen::MatrixXd G;
@@ -983,7 +983,7 @@ std::vector<bool> dependent(std::size_t(nq), false);
 for (int k = 0; k < nc && k < nq; ++k) dependent[std::size_t(qr.colsPermutation().indices()(k))] = true;
 FixedComponents fixed(std::size_t(nq + nc));
 for (int j = 0; j < nq; ++j) fixed[std::size_t(j)] = {!dependent[std::size_t(j)], !dependent[std::size_t(j)]};
-#line 1650 "lit/verifieddae.nw"
+#line 1651 "lit/verifieddae.nw"
     std::vector<std::vector<Interval>> box(std::size_t(nq + nc));
     for (int j = 0; j < nq; ++j) box[std::size_t(j)] = {X(j), X(nq + j), dx(nq + j)};
     for (int k = 0; k < nc; ++k) box[std::size_t(nq + k)] = {L(k)};
@@ -992,7 +992,7 @@ for (int j = 0; j < nq; ++j) fixed[std::size_t(j)] = {!dependent[std::size_t(j)]
                       "the enclosure of the ODE solver holds a consistent state (a DAE solution)");
     
 // <<Intersect the enclosure with Krawczyk's image>>
-#line 1677 "lit/verifieddae.nw"
+#line 1678 "lit/verifieddae.nw"
 VerifiedDaeOutput out{t, X, X, L, p.proved()};
 for (int j = 0; j < nq; ++j)
     for (int r = 0; r < 2; ++r) {
@@ -1007,12 +1007,12 @@ for (int k = 0; k < nc; ++k) {
     out.lambda(k) = *c;
 }
 return out;
-#line 1657 "lit/verifieddae.nw"
+#line 1658 "lit/verifieddae.nw"
 }
-#line 1456 "lit/verifieddae.nw"
+#line 1457 "lit/verifieddae.nw"
     
 // <<Contract the enclosures of every piece at an output>>
-#line 1694 "lit/verifieddae.nw"
+#line 1695 "lit/verifieddae.nw"
 VerifiedDaeOutput contract_outputs(const SplitResult& s, const DaeOffsets& o, double t) const {
     std::optional<VerifiedDaeOutput> h;
     for (const IvpResult& piece : s.pieces) {
@@ -1026,7 +1026,7 @@ VerifiedDaeOutput contract_outputs(const SplitResult& s, const DaeOffsets& o, do
     require_invariant(h.has_value(), "verimob::VerifiedDaeIntegrator", "at least one piece");
     return *h;
 }
-#line 1457 "lit/verifieddae.nw"
+#line 1458 "lit/verifieddae.nw"
     UnderlyingOde<M> ode_;
     MechanicalDaeResidual<M> dae_;
     VerifiedDaeOptions o_;
