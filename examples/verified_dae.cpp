@@ -1,5 +1,5 @@
 // Tangled from lit/verifieddae.nw by notangle; do not edit: edit lit/verifieddae.nw and run make tangle.
-#line 2872 "lit/verifieddae.nw"
+#line 2873 "lit/verifieddae.nw"
 // examples/verified_dae.cpp — the verified DAE integrator on the pendulum (point data, an uncertain
 // angle) and on the planar four-bar beside the verified ODE route (lit/verifieddae.nw).
 #include <array>
@@ -19,7 +19,7 @@
 #include "support/book_values.hpp"
 using namespace verimob;
 // <<Run the pendulum from an initial angle>>
-#line 2911 "lit/verifieddae.nw"
+#line 2912 "lit/verifieddae.nw"
 double pendulum_period(double phi0) {
     double a = 1.0, b = std::cos(phi0 / 2);              // k' = cos(phi0 / 2)
     for (int n = 0; n < 8; ++n) { const double an = (a + b) / 2; b = std::sqrt(a * b); a = an; }
@@ -45,7 +45,7 @@ double max_width(const IVector& x) {
     return w;
 }
 // <<Measure the pendulum with point data>>
-#line 2938 "lit/verifieddae.nw"
+#line 2939 "lit/verifieddae.nw"
 void pendulum_point(verimob::book::BookValues& values) {
     const double T = pendulum_period(1.0);
     const VerifiedDaeResult r = pendulum(Interval(1.0), T, 10, 1, BasisKind::QR);
@@ -86,7 +86,7 @@ void pendulum_point(verimob::book::BookValues& values) {
     values.number("identity-breakdown", identity.t_reached, "%.2f");
 }
 // <<Evaluate the pendulum's closed form in double>>
-#line 3046 "lit/verifieddae.nw"
+#line 3047 "lit/verifieddae.nw"
 std::array<double, 4> pendulum_state(double phi0, double t) {        // x, y, x', y' at t, from rest at phi0
     const double k = std::sin(phi0 / 2), omega = std::sqrt(9.81);
     std::vector<double> a{1.0}, c{k};
@@ -117,7 +117,7 @@ double sampled_spread(const Interval& phi, double t) {
     for (std::size_t i = 0; i < 4; ++i) w = std::max(w, hi[i] - lo[i]);
     return w;
 }
-#line 3080 "lit/verifieddae.nw"
+#line 3081 "lit/verifieddae.nw"
 void pendulum_curve(verimob::book::BookValues& values, const Interval& Phi, double T, bool full) {
     const int periods = full ? 20 : 10;
     VerifiedDaeOptions o;
@@ -140,7 +140,7 @@ void pendulum_curve(verimob::book::BookValues& values, const Interval& Phi, doub
     values.number("set-curve-plain-reached", p.t_reached, "%.2f");
     
 // <<Write the widths of the curve route against the sampled spread>>
-#line 3105 "lit/verifieddae.nw"
+#line 3106 "lit/verifieddae.nw"
 std::ofstream csv("pendulum_set_curve.csv");
 csv << "t,ode,state,spread\n";
 double ratio = 0.0;
@@ -162,10 +162,10 @@ values.number("set-curve-width-3T", w(11), "%.1e");
 values.number("set-curve-width-end", r.outputs.empty() ? HUGE_VAL : max_width(r.outputs.back().state), "%.1e");
 values.number("set-curve-spread-end", r.outputs.empty() ? HUGE_VAL : sampled_spread(Phi, r.outputs.back().t), "%.1e");
 values.number("set-curve-ratio-max", ratio, "%.2f");
-#line 3101 "lit/verifieddae.nw"
+#line 3102 "lit/verifieddae.nw"
 }
 // <<Measure the pendulum over an uncertain angle>>
-#line 2980 "lit/verifieddae.nw"
+#line 2981 "lit/verifieddae.nw"
 void write_widths(const VerifiedDaeResult& r, const std::string& path) {
     std::ofstream csv(path);
     csv << "t,ode,state\n";
@@ -191,7 +191,7 @@ void pendulum_set(verimob::book::BookValues& values, bool full) {
     write_widths(r, "pendulum_set_lohner.csv");
     
 // <<Measure the pendulum over an uncertain angle by Taylor models>>
-#line 3015 "lit/verifieddae.nw"
+#line 3016 "lit/verifieddae.nw"
 const int tm_periods = full ? 20 : 10;
 const VerifiedDaeResult tm = pendulum(Phi, T, tm_periods, 1, BasisKind::QR, true);
 std::printf("verified_dae: Taylor-model route over %d periods: t = %.3f reached in %.1f s of CPU: %s\n",
@@ -209,11 +209,11 @@ const VerifiedDaeResult tm_plain = pendulum(Phi, T, 10, 1, BasisKind::QR, true, 
 values.number("set-tm-plain-reached", tm_plain.t_reached, "%.2f");
 values.number("set-tm-steps", double(tm.ode.pieces.front().steps.size()), "%.0f");
 write_widths(tm, "pendulum_set_tm.csv");
-#line 3004 "lit/verifieddae.nw"
+#line 3005 "lit/verifieddae.nw"
     pendulum_curve(values, Phi, T, full);
 }
 // <<Compare the four-bar's DAE route with its ODE route>>
-#line 3132 "lit/verifieddae.nw"
+#line 3133 "lit/verifieddae.nw"
 void four_bar(verimob::book::BookValues& values) {
     const double t_end = 10.0;
     VerifiedDaeOptions o;
@@ -239,11 +239,11 @@ void four_bar(verimob::book::BookValues& values) {
     values.number("fourbar-ode-cpu", ode.cpu_seconds, "%.1f");
     
 // <<Compare the widths of phi1 and check IDAS's solution>>
-#line 3160 "lit/verifieddae.nw"
+#line 3161 "lit/verifieddae.nw"
 std::vector<double> times;
 for (const VerifiedDaeOutput& out : dae.outputs) times.push_back(out.t);
 // <<Run the floating-point routes of the four-bar at the outputs>>
-#line 3203 "lit/verifieddae.nw"
+#line 3204 "lit/verifieddae.nw"
 Eigen::VectorXd q0(2), v0 = Eigen::VectorXd::Zero(2);
 q0 << mid(dae.initial(0, 0)), mid(dae.initial(1, 0));
 IdaSettings is;
@@ -259,7 +259,7 @@ const DaetsIntegrator<FourBarDaeModel> daets(dae_model, analyse_structure(dae_mo
 const FixedComponents crank_at_rest{{true, true}, {false, true}, {}};
 const DaeTrajectory taylor = daets.integrate(0.0, PointJet<double>({{q0(0), 0.0}, {q0(1), 0.0}, {}}),
                                              DaeOutput::at(times), InitialValues::Guess, crank_at_rest);
-#line 3163 "lit/verifieddae.nw"
+#line 3164 "lit/verifieddae.nw"
 std::ofstream table("four_bar.tex");
 double worst = 0.0, at1 = HUGE_VAL, plain_worst = 0.0, ratios = 0.0;
 std::size_t within2 = 0, compared = 0;
@@ -292,7 +292,7 @@ std::printf("verified_dae: four-bar over 10 s: DAE route to t = %.2f in %.2f s o
             " outputs (plain: max %.1f)\n", dae.t_reached, dae.cpu_seconds, plain.t_reached, plain.cpu_seconds,
             ode.t_reached, ode.cpu_seconds, worst, std::exp(ratios / double(compared)), within2, compared, plain_worst);
 // <<Check the floating-point routes against the DAE route's enclosure>>
-#line 3226 "lit/verifieddae.nw"
+#line 3227 "lit/verifieddae.nw"
 const auto check = [&](const char* key, const char* name, const auto& phi1_at, std::size_t n) {
     std::size_t inside = 0;
     double distance = 0.0;
@@ -313,10 +313,10 @@ check("taylor", "Taylor DAE solver", [&](std::size_t k) { return taylor.value(k,
 double widest = 0.0;
 for (const VerifiedDaeOutput& out : dae.outputs) widest = std::max(widest, width(out.state(0)));
 values.number("fourbar-widest", widest, "%.1e");
-#line 3156 "lit/verifieddae.nw"
+#line 3157 "lit/verifieddae.nw"
 }
 // <<Run the spatial four-bar through the DAE route>>
-#line 3256 "lit/verifieddae.nw"
+#line 3257 "lit/verifieddae.nw"
 void spatial_four_bar(verimob::book::BookValues& values, bool full) {
     const double t_end = full ? 2.0 : 0.5;
     VerifiedDaeOptions o;
@@ -335,7 +335,7 @@ void spatial_four_bar(verimob::book::BookValues& values, bool full) {
     values.text("spatial-unique", r.initial.proved() ? "proved unique" : "not proved unique");
     
 // <<Check the Taylor DAE solver against the spatial four-bar's enclosure>>
-#line 3277 "lit/verifieddae.nw"
+#line 3278 "lit/verifieddae.nw"
 std::vector<double> times;
 for (const VerifiedDaeOutput& out : r.outputs) times.push_back(out.t);
 std::vector<std::vector<double>> jet(13);
@@ -365,9 +365,9 @@ for (std::size_t k = 0; k < r.outputs.size() && k < taylor.t.size(); ++k) {
 }
 values.text("spatial-taylor-inside", std::to_string(inside) + " of " + std::to_string(r.outputs.size()));
 values.number("spatial-taylor-distance", distance, "%.1e");
-#line 3273 "lit/verifieddae.nw"
+#line 3274 "lit/verifieddae.nw"
 }
-#line 2896 "lit/verifieddae.nw"
+#line 2897 "lit/verifieddae.nw"
 int main(int argc, char** argv) {
     const bool full = argc > 1 && std::string(argv[1]) == "--full";   // make bench-full: ten periods by Taylor models, twice
     verimob::book::BookValues values("verified_dae");
